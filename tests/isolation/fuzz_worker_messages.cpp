@@ -1,9 +1,11 @@
-// Fuzz target: every decoder the host runs on bytes from a worker. The first
-// byte picks the decoder. Built with libFuzzer (-DRL_FUZZ=ON, clang) or as a
+// Fuzz target: every decoder the host runs on bytes from a worker (and the
+// worker's decoder of the host's environment model). The first byte picks
+// the decoder. Built with libFuzzer (-DRL_FUZZ=ON, clang) or as a
 // replay program: `fuzz_worker_messages FILE_OR_DIR...`.
 #include "wire.hpp"
 
 #include <cstddef>
+#include <cstdlib>
 #include <cstdint>
 #include <cstring>
 
@@ -11,7 +13,7 @@ using namespace rl::isolation;
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   if (size == 0) return 0;
-  const uint8_t which = data[0] % 7;
+  const uint8_t which = data[0] % 9;
   ++data;
   --size;
   try {
@@ -46,6 +48,23 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
         break;
       }
       case 6: (void)wire::decode_ext_reply(data, size); break;
+      case 7: {
+        // The host's model, as the worker decodes it; then every (s, a) served.
+        const wire::EnvModel m = wire::decode_env_model(data, size);
+        for (uint64_t s = 0; s < m.states; ++s)
+          for (uint64_t a = 0; a < m.actions; ++a)
+            if (!wire::check_outcomes(m.at(s, a), m.states).empty()) std::abort();  // let through unchecked
+        break;
+      }
+      case 8: {
+        const wire::ExtReply r = wire::decode_ext_reply(data, size);
+        rl_space_t d{};
+        d.kind = RL_SPACE_DISCRETE;
+        d.n = 4;
+        d.size = 1;
+        (void)wire::check_tabular_values(r.values, r.greedy, d);
+        break;
+      }
     }
   } catch (const wire::DecodeError&) {
   }

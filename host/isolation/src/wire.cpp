@@ -160,6 +160,7 @@ std::vector<uint8_t> encode_config(const Config& c) {
   e.str(reinterpret_cast<const char*>(c.params.data()), c.params.size());
   e.str(reinterpret_cast<const char*>(c.observation_space.data()), c.observation_space.size());
   e.str(reinterpret_cast<const char*>(c.action_space.data()), c.action_space.size());
+  e.str(reinterpret_cast<const char*>(c.env_model.data()), c.env_model.size());
   return e.bytes();
 }
 
@@ -181,8 +182,87 @@ Config decode_config(const uint8_t* data, size_t size) {
   c.params = blob(d);
   c.observation_space = blob(d);
   c.action_space = blob(d);
+  c.env_model = blob(d);
   d.expect_done();
   return c;
+}
+
+// ------------------------------------------------------- env model
+
+std::string check_outcomes(std::span<const rl_model_outcome_t> outcomes, uint64_t states) {
+  if (outcomes.empty()) return "no outcomes (the probabilities must sum to 1)";
+  double sum = 0;
+  for (size_t i = 0; i < outcomes.size(); ++i) {
+    const rl_model_outcome_t& o = outcomes[i];
+    const std::string which = "outcome " + std::to_string(i) + ": ";
+    if (!std::isfinite(o.probability) || o.probability < 0 || o.probability > 1)
+      return which + "probability " + std::to_string(o.probability) + " is not in [0, 1]";
+    if (!std::isfinite(o.reward)) return which + "reward " + std::to_string(o.reward) + " is not finite";
+    if (o.next_state >= states)
+      return which + "next state " + std::to_string(o.next_state) + " is not below the " +
+             std::to_string(states) + " states";
+    if (o.terminal > 1) return which + "terminal flag " + std::to_string(o.terminal) + " is not 0 or 1";
+    sum += o.probability;
+  }
+  if (std::fabs(sum - 1) > 1e-6) return "the probabilities sum to " + std::to_string(sum) + ", not 1";
+  return {};
+}
+
+std::vector<uint8_t> encode_env_model(const EnvModel& m) {
+  Encoder e;
+  e.u64(m.states);
+  e.u64(m.actions);
+  for (uint64_t i = 0; i < m.states * m.actions; ++i) {
+    e.u32(static_cast<uint32_t>(m.begin[i + 1] - m.begin[i]));
+    for (uint64_t k = m.begin[i]; k < m.begin[i + 1]; ++k) {
+      const rl_model_outcome_t& o = m.outcomes[k];
+      e.f64(o.probability);
+      e.u64(o.next_state);
+      e.f64(o.reward);
+      e.u32(o.terminal);
+    }
+  }
+  return e.bytes();
+}
+
+EnvModel decode_env_model(const uint8_t* data, size_t size) {
+  Decoder d(data, size);
+  EnvModel m;
+  m.states = d.u64();
+  m.actions = d.u64();
+  if (m.states == 0 || m.actions == 0) throw DecodeError("a model without states or actions");
+  // Every (s, a) takes at least a count and one outcome: a size that cannot
+  // fit the bytes is rejected before anything is allocated for it.
+  const uint64_t left = size - kModelHeaderBytes;
+  if (m.states > left || m.actions > left / m.states ||
+      m.states * m.actions > left / (kModelPairBytes + kModelOutcomeBytes))
+    throw DecodeError("a model of " + std::to_string(m.states) + " states and " +
+                      std::to_string(m.actions) + " actions does not fit in " + std::to_string(size) +
+                      " bytes");
+  const uint64_t pairs = m.states * m.actions;
+  m.begin.reserve(pairs + 1);
+  m.begin.push_back(0);
+  for (uint64_t i = 0; i < pairs; ++i) {
+    const uint32_t n = d.u32();
+    if (n == 0 || n > left / kModelOutcomeBytes) throw DecodeError("bad outcome count " + std::to_string(n));
+    for (uint32_t k = 0; k < n; ++k) {
+      rl_model_outcome_t o{};
+      o.probability = d.f64();
+      o.next_state = d.u64();
+      o.reward = d.f64();
+      const uint32_t terminal = d.u32();
+      if (terminal > 1) throw DecodeError("terminal flag " + std::to_string(terminal) + " is not 0 or 1");
+      o.terminal = static_cast<uint8_t>(terminal);
+      m.outcomes.push_back(o);
+    }
+    m.begin.push_back(m.outcomes.size());
+    const std::string bad = check_outcomes(m.at(i / m.actions, i % m.actions), m.states);
+    if (!bad.empty())
+      throw DecodeError("state " + std::to_string(i / m.actions) + ", action " + std::to_string(i % m.actions) +
+                        ": " + bad);
+  }
+  d.expect_done();
+  return m;
 }
 
 // ------------------------------------------------------- worker replies
@@ -275,6 +355,7 @@ std::vector<uint8_t> encode_created(const Created& c) {
   e.u32(c.status);
   e.str(c.message);
   e.u32(c.extensions);
+  e.u32(c.asked_for_model);
   return e.bytes();
 }
 
@@ -285,7 +366,10 @@ Created decode_created(const uint8_t* data, size_t size) {
   if (c.status > RL_STATUS_INTERNAL) throw DecodeError("unknown status " + std::to_string(c.status));
   c.message = d.str();
   c.extensions = d.u32();
-  if (c.extensions > (kHasState | kHasMetrics)) throw DecodeError("unknown extension bits");
+  if (c.extensions > (kHasState | kHasMetrics | kHasValues)) throw DecodeError("unknown extension bits");
+  const uint32_t asked = d.u32();
+  if (asked > 1) throw DecodeError("bad flag");
+  c.asked_for_model = asked == 1;
   d.expect_done();
   return c;
 }
@@ -306,7 +390,7 @@ ExtRequest decode_ext_request(const uint8_t* data, size_t size) {
   Decoder d(data, size);
   ExtRequest r;
   const uint32_t kind = d.u32();
-  if (kind < 1 || kind > 3) throw DecodeError("unknown extension call");
+  if (kind < 1 || kind > 4) throw DecodeError("unknown extension call");
   r.kind = static_cast<Ext>(kind);
   r.data = bytes_in(d, kMaxState);
   d.expect_done();
@@ -323,6 +407,10 @@ std::vector<uint8_t> encode_ext_reply(const ExtReply& r) {
     e.f64(value);
   }
   bytes_out(e, r.data);
+  e.u32(static_cast<uint32_t>(r.values.size()));
+  for (double v : r.values) e.f64(v);
+  e.u32(static_cast<uint32_t>(r.greedy.size()));
+  for (int64_t a : r.greedy) e.pod(a);
   return e.bytes();
 }
 
@@ -341,6 +429,10 @@ ExtReply decode_ext_reply(const uint8_t* data, size_t size) {
     r.metrics.emplace_back(std::move(name), d.f64());
   }
   r.data = bytes_in(d, kMaxState);
+  const uint32_t states = d.count(kMaxValues);
+  for (uint32_t i = 0; i < states; ++i) r.values.push_back(d.f64());
+  if (d.count(kMaxValues) != states) throw DecodeError("as many greedy actions as values are needed");
+  for (uint32_t i = 0; i < states; ++i) r.greedy.push_back(d.pod<int64_t>());
   d.expect_done();
   return r;
 }
@@ -466,6 +558,23 @@ std::string check_action(const double* a, const rl_space_t& s) {
     if (a[i] < s.low[i] || a[i] > s.high[i])
       return "action element " + std::to_string(i) + " = " + std::to_string(a[i]) + " lies outside [" +
              std::to_string(s.low[i]) + ", " + std::to_string(s.high[i]) + "]";
+  }
+  return {};
+}
+
+std::string check_tabular_values(const std::vector<double>& values, const std::vector<int64_t>& greedy,
+                                 const rl_space_t& s) {
+  if (values.size() != greedy.size())
+    return std::to_string(values.size()) + " values but " + std::to_string(greedy.size()) + " greedy actions";
+  if (values.size() > kMaxValues)
+    return std::to_string(values.size()) + " states, more than the " + std::to_string(kMaxValues) + " allowed";
+  if (s.kind != RL_SPACE_DISCRETE) return "greedy actions need a discrete action space";
+  for (size_t i = 0; i < values.size(); ++i) {
+    if (!std::isfinite(values[i]))
+      return "the value of state " + std::to_string(i) + " is " + std::to_string(values[i]) + ", not a finite number";
+    if (greedy[i] < 0 || static_cast<uint64_t>(greedy[i]) >= s.n)
+      return "the greedy action of state " + std::to_string(i) + " is " + std::to_string(greedy[i]) +
+             ", outside the action space [0, " + std::to_string(s.n) + ")";
   }
   return {};
 }

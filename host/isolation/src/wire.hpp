@@ -10,6 +10,7 @@
 #include <atomic>
 #include <cstdint>
 #include <cstring>
+#include <span>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -128,6 +129,9 @@ struct Config {
   // the agent's parameters and spaces, re-encoded
   std::vector<uint8_t> params;
   std::vector<uint8_t> observation_space, action_space;
+  // The environment's tabular model (encode_env_model), offered to the agent
+  // as RL_HOST_EXT_ENV_MODEL; empty when the host offers none.
+  std::vector<uint8_t> env_model;
 };
 
 void encode_params(Encoder& e, const rl_params_t& params);
@@ -154,6 +158,32 @@ void decode_space(const std::vector<uint8_t>& bytes, SpaceStorage& out);
 // Checks a space the host was given (kind, rank, size, bounds present).
 void check_space(const rl_space_t& s, const char* what);
 
+// The environment's tabular model, read once by the host and sent with the
+// configuration; the worker answers the agent's model calls from it. A model
+// the host cannot send (too large, broken) is not offered; only an agent
+// that asks for it then fails, with the host's reason. Encoded:
+// u64 states, u64 actions, then for each (s, a) in order a u32 count and that
+// many outcomes (f64 probability, u64 next state, f64 reward, u32 terminal).
+constexpr uint64_t kMaxModel = 64u << 20;  // encoded bytes
+constexpr uint64_t kModelHeaderBytes = 16, kModelPairBytes = 4, kModelOutcomeBytes = 28;
+struct EnvModel {
+  uint64_t states = 0, actions = 0;
+  std::vector<uint64_t> begin;  // states * actions + 1 offsets into `outcomes`
+  std::vector<rl_model_outcome_t> outcomes;
+  std::span<const rl_model_outcome_t> at(uint64_t s, uint64_t a) const {
+    const uint64_t i = s * actions + a;
+    return {outcomes.data() + begin[i], outcomes.data() + begin[i + 1]};
+  }
+};
+// What is wrong with one (s, a)'s outcomes, or an empty string: at least one
+// outcome; probabilities finite, in [0, 1] and summing to 1; rewards finite;
+// next states below `states`; terminal 0 or 1.
+std::string check_outcomes(std::span<const rl_model_outcome_t> outcomes, uint64_t states);
+std::vector<uint8_t> encode_env_model(const EnvModel& m);
+// Throws DecodeError for anything check_outcomes rejects, a size that does
+// not fit the bytes, truncation and trailing bytes.
+EnvModel decode_env_model(const uint8_t* data, size_t size);
+
 // worker → host
 std::vector<uint8_t> encode_protections(const std::vector<std::string>& list);
 std::vector<std::string> decode_protections(const uint8_t* data, size_t size);
@@ -168,18 +198,23 @@ std::vector<uint8_t> encode_loaded(const Loaded& l);
 Loaded decode_loaded(const uint8_t* data, size_t size);
 
 // Bits of Created::extensions.
-constexpr uint32_t kHasState = 1, kHasMetrics = 2;
+constexpr uint32_t kHasState = 1, kHasMetrics = 2, kHasValues = 4;
 
 struct Created {
   uint32_t status = RL_STATUS_INTERNAL;
   std::string message;
   uint32_t extensions = 0;
+  // The agent asked for RL_HOST_EXT_ENV_MODEL while being created (so a
+  // failed create may be the host's fault if it could not send the model).
+  bool asked_for_model = false;
 };
 
-// Extension calls (checkpoints, training metrics) go over the control socket.
+// Extension calls (checkpoints, training metrics, tabular values) go over the
+// control socket.
 constexpr uint32_t kMaxState = 64u << 20;
 constexpr uint32_t kMaxMetrics = 4096, kMaxMetricName = 256;
-enum class Ext : uint32_t { metrics = 1, save = 2, load = 3 };
+constexpr uint32_t kMaxValues = 1u << 22;  // states of a tabular value function
+enum class Ext : uint32_t { metrics = 1, save = 2, load = 3, values = 4 };
 struct ExtRequest {
   Ext kind = Ext::metrics;
   std::vector<uint8_t> data;  // load: the saved state
@@ -191,6 +226,9 @@ struct ExtReply {
   std::string message;
   std::vector<std::pair<std::string, double>> metrics;
   std::vector<uint8_t> data;  // save: the state
+  // values: v(s) and the greedy action of every state (as many of each)
+  std::vector<double> values;
+  std::vector<int64_t> greedy;
 };
 std::vector<uint8_t> encode_ext_reply(const ExtReply& r);
 ExtReply decode_ext_reply(const uint8_t* data, size_t size);
@@ -270,5 +308,10 @@ Reply check_reply(const ReplyBytes& copy, uint32_t expected_call);
 // Validates an action copied out of shared memory against its space.
 // Returns an empty string when it is fine, else what is wrong.
 std::string check_action(const double* action, const rl_space_t& space);
+// Validates a tabular value function (decoded from an ext_reply): every value
+// finite, every greedy action inside the discrete action space. Returns an
+// empty string when it is fine, else what is wrong.
+std::string check_tabular_values(const std::vector<double>& values, const std::vector<int64_t>& greedy,
+                                 const rl_space_t& action_space);
 
 }  // namespace rl::isolation::wire
