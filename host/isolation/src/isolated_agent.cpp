@@ -55,6 +55,85 @@ struct OwnedSpace {
   }
 };
 
+std::string status_text(rl_status_t st, const rl_error_t& err) {
+  const std::string m(err.message, strnlen(err.message, sizeof err.message));
+  return "status " + std::to_string(st) + (m.empty() ? "" : ": " + m);
+}
+
+// Reads the environment's tabular model offered by `host` (if any) whole,
+// checks it and encodes it for the worker. Returns false with `error` set
+// when the model fails or exceeds wire::kMaxModel encoded bytes.
+bool read_env_model(const rl_host_t* host, std::vector<uint8_t>& bytes, std::string& error) {
+  const auto* ext = host != nullptr && host->get_extension != nullptr
+                        ? static_cast<const rl_host_env_model_t*>(host->get_extension(host, RL_HOST_EXT_ENV_MODEL))
+                        : nullptr;
+  if (ext == nullptr) return true;  // none offered
+  const std::string what = "the environment's tabular model (for the agent's worker): ";
+  wire::EnvModel m;
+  rl_error_t err{};
+  rl_status_t st = ext->size(host, &m.states, &m.actions, &err);
+  if (st != RL_STATUS_OK) {
+    error = what + "size failed (" + status_text(st, err) + ")";
+    return false;
+  }
+  if (m.states == 0 || m.actions == 0) {
+    error = what + "it has " + std::to_string(m.states) + " states and " + std::to_string(m.actions) + " actions";
+    return false;
+  }
+  const uint64_t cap = wire::kMaxModel;
+  uint64_t need = wire::kModelHeaderBytes;
+  auto too_large = [&] {
+    error = what + "a model of " + std::to_string(m.states) + " states and " + std::to_string(m.actions) +
+            " actions takes more than " + std::to_string(cap >> 20) +
+            " MiB to send; isolated agents are offered models of up to " + std::to_string(cap >> 20) + " MiB";
+    return false;
+  };
+  // Each (s, a) needs a count and at least one outcome.
+  if (m.states > cap || m.actions > cap / m.states ||
+      m.states * m.actions > (cap - need) / (wire::kModelPairBytes + wire::kModelOutcomeBytes))
+    return too_large();
+  need += m.states * m.actions * wire::kModelPairBytes;
+  m.begin.reserve(m.states * m.actions + 1);
+  m.begin.push_back(0);
+  std::vector<rl_model_outcome_t> buffer(8);
+  for (uint64_t s = 0; s < m.states; ++s)
+    for (uint64_t a = 0; a < m.actions; ++a) {
+      size_t count = 0;
+      st = ext->outcomes(host, s, a, buffer.data(), buffer.size(), &count, &err);
+      if (st == RL_STATUS_BUFFER_TOO_SMALL) {
+        if (count > cap / wire::kModelOutcomeBytes) return too_large();
+        buffer.resize(count);
+        st = ext->outcomes(host, s, a, buffer.data(), buffer.size(), &count, &err);
+      }
+      const std::string where = "state " + std::to_string(s) + ", action " + std::to_string(a) + ": ";
+      if (st != RL_STATUS_OK) {
+        error = what + where + "outcomes failed (" + status_text(st, err) + ")";
+        return false;
+      }
+      if (count > buffer.size()) {
+        error = what + where + std::to_string(count) + " outcomes reported for a buffer of " +
+                std::to_string(buffer.size());
+        return false;
+      }
+      need += count * wire::kModelOutcomeBytes;
+      if (need > cap) return too_large();
+      for (size_t k = 0; k < count; ++k) {
+        rl_model_outcome_t o = buffer[k];
+        o.terminal = o.terminal != 0;
+        std::memset(o.reserved, 0, sizeof o.reserved);
+        m.outcomes.push_back(o);
+      }
+      m.begin.push_back(m.outcomes.size());
+      const std::string bad = wire::check_outcomes(m.at(s, a), m.states);
+      if (!bad.empty()) {
+        error = what + where + bad;
+        return false;
+      }
+    }
+  bytes = wire::encode_env_model(m);
+  return true;
+}
+
 }  // namespace
 
 struct IsolatedAgent::Impl {
@@ -64,6 +143,7 @@ struct IsolatedAgent::Impl {
   rl_agent_t proxy{};
   rl_plugin_descriptor_t descriptor{};
   std::string id, name, version, description;
+  std::string agent_id;  // as the host asked for it, for messages
   bool created = false;
   bool closed = false;
   wire::CallBlock reply{};  // host-side copy of the last reply
@@ -237,13 +317,70 @@ struct IsolatedAgent::Impl {
     wire::ExtReply reply;
     return of(a).ext_call(req, reply, "load", err);
   }
+  // Tabular values: one control call brings the whole table, checked; the
+  // extension's three calls are answered from it while no other call to the
+  // worker comes between them.
+  std::vector<double> values;
+  std::vector<int64_t> greedy;
+  uint32_t values_call = 0;  // the worker's call number that brought them, 0: none
+
+  rl_status_t fetch_values(const char* phase, rl_error_t* err) {
+    if (values_call != 0 && values_call == worker.last_call()) return RL_STATUS_OK;
+    values_call = 0;
+    wire::ExtReply reply;
+    const rl_status_t st = ext_call({wire::Ext::values, {}}, reply, phase, err);
+    if (st != RL_STATUS_OK) return st;
+    const std::string bad = wire::check_tabular_values(reply.values, reply.greedy, act.c);
+    if (!bad.empty()) {
+      worker.breach(Verdict::protocol_error, "agent '" + agent_id + "' returned invalid tabular values: " + bad);
+      write_error(err, worker.stopped_message());
+      return RL_STATUS_INTERNAL;
+    }
+    values = std::move(reply.values);
+    greedy = std::move(reply.greedy);
+    values_call = worker.last_call();
+    return RL_STATUS_OK;
+  }
+  rl_status_t check_length(size_t length, const char* what, rl_error_t* err) const {
+    if (length == values.size()) return RL_STATUS_OK;
+    write_error(err, std::string("tabular values: ") + what + " has " + std::to_string(length) +
+                         " elements; the agent has " + std::to_string(values.size()) + " states");
+    return RL_STATUS_INVALID_ARGUMENT;
+  }
+  static rl_status_t value_states_c(const rl_agent_t* a, uint64_t* count, rl_error_t* err) {
+    auto& s = of(a);
+    const rl_status_t st = s.fetch_values("tabular values", err);
+    if (st == RL_STATUS_OK) *count = s.values.size();
+    return st;
+  }
+  template <class T>
+  static rl_status_t copy_table(const rl_agent_t* a, std::vector<T> Impl::*table, const char* what, T* out,
+                                size_t length, rl_error_t* err) {
+    auto& s = of(a);
+    rl_status_t st = s.fetch_values("tabular values", err);
+    if (st == RL_STATUS_OK) st = s.check_length(length, what, err);
+    if (st == RL_STATUS_OK) std::memcpy(out, (s.*table).data(), length * sizeof(T));
+    return st;
+  }
+  static rl_status_t values_c(const rl_agent_t* a, double* out, size_t length, rl_error_t* err) {
+    return copy_table(a, &Impl::values, "the values buffer", out, length, err);
+  }
+  static rl_status_t greedy_c(const rl_agent_t* a, int64_t* out, size_t length, rl_error_t* err) {
+    return copy_table(a, &Impl::greedy, "the actions buffer", out, length, err);
+  }
+
   static const void* extension_c(const rl_agent_t* a, const char* id) {
     static constexpr rl_agent_state_t state{&save_c, &load_c};
     static constexpr rl_agent_metrics_t metrics{&metrics_c};
+    static constexpr rl_agent_tabular_values_t tabular{&value_states_c, &values_c, &greedy_c};
     const auto& s = of(a);
     if (std::strcmp(id, RL_EXT_AGENT_STATE) == 0 && (s.extensions & wire::kHasState)) return &state;
     if (std::strcmp(id, RL_EXT_AGENT_METRICS) == 0 && (s.extensions & wire::kHasMetrics)) return &metrics;
-    return nullptr;  // tabular values and the host's env model do not cross the boundary
+    // Greedy actions are checked against the action space: a discrete one.
+    if (std::strcmp(id, RL_EXT_AGENT_TABULAR_VALUES) == 0 && (s.extensions & wire::kHasValues) &&
+        s.act.c.kind == RL_SPACE_DISCRETE)
+      return &tabular;
+    return nullptr;
   }
 
   void shutdown() {
@@ -275,6 +412,7 @@ std::unique_ptr<IsolatedAgent> IsolatedAgent::spawn(const AgentSpec& spec) {
   s.act.set(spec.action_space);
   s.layout = {s.obs.c.size, s.act.c.size};
   s.worker_limits = spec.limits;
+  s.agent_id = spec.agent_id;
   wire::Config config;
   config.mode = wire::Mode::agent;
   config.agent_id = spec.agent_id;
@@ -290,6 +428,9 @@ std::unique_ptr<IsolatedAgent> IsolatedAgent::spawn(const AgentSpec& spec) {
     config.action_space = a.bytes();
   }
   auto agent = std::unique_ptr<IsolatedAgent>(new IsolatedAgent(std::move(impl)));
+  // A model that cannot be sent is not offered: only an agent that asks for it fails.
+  std::string model_error;
+  if (!read_env_model(spec.host, config.env_model, model_error)) config.env_model.clear();
   const std::string worker = spec.worker_path.empty() ? default_worker_path() : spec.worker_path;
   if (!s.worker.start(worker, spec.plugin_path, config, s.layout)) return agent;
 
@@ -326,7 +467,11 @@ std::unique_ptr<IsolatedAgent> IsolatedAgent::spawn(const AgentSpec& spec) {
     return agent;
   }
   if (created.status != RL_STATUS_OK) {
-    s.worker.breach(Verdict::runtime_error, "create_agent('" + spec.agent_id + "') failed: " + created.message);
+    const std::string m = "create_agent('" + spec.agent_id + "') failed: " + created.message;
+    if (created.asked_for_model && !model_error.empty())  // the host's fault, not the agent's
+      s.worker.breach(Verdict::internal_error, m + " (the host offered no model: " + model_error + ")");
+    else
+      s.worker.breach(Verdict::runtime_error, m);
     return agent;
   }
   s.created = true;

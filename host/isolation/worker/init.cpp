@@ -34,7 +34,7 @@ struct Output {
 
 }  // namespace
 
-void run_init(const wire::Config& config, sandbox::Report& report, bool pid_namespace) {
+void run_init(wire::Config& config, sandbox::Report& report, bool pid_namespace) {
   if (!pid_namespace) ::prctl(PR_SET_CHILD_SUBREAPER, 1, 0, 0, 0);
   // Map the call block so the host can be woken the moment the server dies.
   void* shm = ::mmap(nullptr, sizeof(wire::CallBlock), PROT_READ | PROT_WRITE, MAP_SHARED, kShmFd, 0);

@@ -84,13 +84,46 @@ wire::Loaded load(const rl_plugin_factory_t*& factory) {
   return l;
 }
 
-// Host services offered to the agent: logging only (to stderr, which the
-// init counts); no environment model across the boundary.
+// Host services offered to the agent: logging (to stderr, which the init
+// counts) and, when the host sent one, the environment's tabular model,
+// answered from the worker's copy with the same contract as in the host.
 void host_log(const rl_host_t*, uint32_t level, const char* message) {
   static const char* names[] = {"debug", "info", "warning", "error"};
   std::fprintf(stderr, "[agent %s] %s\n", level < 4 ? names[level] : "log", message);
 }
-const void* host_extension(const rl_host_t*, const char*) { return nullptr; }
+
+const wire::EnvModel* env_model = nullptr;
+bool asked_for_model = false;
+
+rl_status_t model_size(const rl_host_t*, uint64_t* states, uint64_t* actions, rl_error_t*) {
+  *states = env_model->states;
+  *actions = env_model->actions;
+  return RL_STATUS_OK;
+}
+
+rl_status_t model_outcomes(const rl_host_t*, uint64_t state, uint64_t action, rl_model_outcome_t* out,
+                           size_t capacity, size_t* count, rl_error_t* err) {
+  const wire::EnvModel& m = *env_model;
+  if (state >= m.states || action >= m.actions) {
+    std::snprintf(err->message, sizeof err->message,
+                  "state %llu or action %llu outside the model (%llu states, %llu actions)",
+                  static_cast<unsigned long long>(state), static_cast<unsigned long long>(action),
+                  static_cast<unsigned long long>(m.states), static_cast<unsigned long long>(m.actions));
+    return RL_STATUS_INVALID_ARGUMENT;
+  }
+  const auto outcomes = m.at(state, action);
+  *count = outcomes.size();
+  if (capacity < outcomes.size()) return RL_STATUS_BUFFER_TOO_SMALL;  // and writes nothing
+  std::memcpy(out, outcomes.data(), outcomes.size_bytes());
+  return RL_STATUS_OK;
+}
+
+const void* host_extension(const rl_host_t*, const char* id) {
+  static constexpr rl_host_env_model_t model{&model_size, &model_outcomes};
+  if (id == nullptr || std::strcmp(id, RL_HOST_EXT_ENV_MODEL) != 0) return nullptr;
+  asked_for_model = true;
+  return env_model != nullptr ? &model : nullptr;
+}
 
 int64_t write_string(const rl_ostream_t* s, const void* data, uint64_t size) {
   auto* out = static_cast<std::vector<uint8_t>*>(s->ctx);
@@ -112,6 +145,35 @@ int64_t read_string(const rl_istream_t* s, void* buffer, uint64_t size) {
   return static_cast<int64_t>(n);
 }
 
+// The tabular value function, whole: the host answers the extension's three
+// calls from it (and checks it).
+void serve_values(const rl_agent_t* agent, wire::ExtReply& reply, rl_error_t& err) {
+  const auto* ext =
+      static_cast<const rl_agent_tabular_values_t*>(agent->get_extension(agent, RL_EXT_AGENT_TABULAR_VALUES));
+  if (ext == nullptr) {
+    reply.status = RL_STATUS_UNSUPPORTED;
+    return;
+  }
+  uint64_t n = 0;
+  reply.status = ext->states(agent, &n, &err);
+  if (reply.status != RL_STATUS_OK) return;
+  if (n > wire::kMaxValues) {
+    reply.status = RL_STATUS_INVALID_ARGUMENT;
+    std::snprintf(err.message, sizeof err.message,
+                  "tabular values: the agent has %llu states; an isolated agent may report at most %u",
+                  static_cast<unsigned long long>(n), wire::kMaxValues);
+    return;
+  }
+  reply.values.resize(n);
+  reply.greedy.resize(n);
+  reply.status = ext->values(agent, reply.values.data(), n, &err);
+  if (reply.status == RL_STATUS_OK) reply.status = ext->greedy_actions(agent, reply.greedy.data(), n, &err);
+  if (reply.status != RL_STATUS_OK) {
+    reply.values.clear();
+    reply.greedy.clear();
+  }
+}
+
 // One extension call, read from and answered on the control socket.
 void serve_extension(const rl_agent_t* agent) {
   wire::Msg type{};
@@ -121,7 +183,9 @@ void serve_extension(const rl_agent_t* agent) {
   rl_error_t err{};
   try {
     const wire::ExtRequest req = wire::decode_ext_request(bytes.data(), bytes.size());
-    if (req.kind == wire::Ext::metrics) {
+    if (req.kind == wire::Ext::values) {
+      serve_values(agent, reply, err);
+    } else if (req.kind == wire::Ext::metrics) {
       const auto* ext = static_cast<const rl_agent_metrics_t*>(agent->get_extension(agent, RL_EXT_AGENT_METRICS));
       std::vector<rl_metric_t> metrics(16);
       size_t count = 0;
@@ -157,7 +221,7 @@ void serve_extension(const rl_agent_t* agent) {
 
 }  // namespace
 
-void run_server(const wire::Config& config, sandbox::Report& report, int init_pid) {
+void run_server(wire::Config& config, sandbox::Report& report, int init_pid) {
   sandbox::set_limits(config.limits, report);
   sandbox::install_seccomp(report, init_pid);
   std::vector<std::string> lines = report.in_force;
@@ -180,17 +244,33 @@ void run_server(const wire::Config& config, sandbox::Report& report, int init_pi
   rl_agent_t* agent = nullptr;
   rl_error_t err{};
   wire::Created created;
-  created.status = factory->create_agent(factory, config.agent_id.c_str(), &params.view, &obs_space.view,
-                                         &act_space.view, &host, config.seed, &agent, &err);
+  static wire::EnvModel model;
+  bool model_ok = true;
+  if (!config.env_model.empty()) {
+    try {
+      model = wire::decode_env_model(config.env_model.data(), config.env_model.size());
+      env_model = &model;
+    } catch (const std::exception& e) {
+      model_ok = false;
+      std::snprintf(err.message, sizeof err.message, "the worker could not take the environment's model: %s",
+                    e.what());
+    }
+    std::vector<uint8_t>().swap(config.env_model);  // its address space goes back to the agent
+  }
+  if (model_ok)
+    created.status = factory->create_agent(factory, config.agent_id.c_str(), &params.view, &obs_space.view,
+                                           &act_space.view, &host, config.seed, &agent, &err);
   if (created.status == RL_STATUS_OK && agent == nullptr) {
     created.status = RL_STATUS_INTERNAL;
     std::snprintf(err.message, sizeof err.message, "create_agent returned OK and no agent");
   }
   err.message[sizeof err.message - 1] = '\0';
   created.message = err.message;
+  created.asked_for_model = asked_for_model;
   if (created.status == RL_STATUS_OK) {
     if (agent->get_extension(agent, RL_EXT_AGENT_STATE) != nullptr) created.extensions |= wire::kHasState;
     if (agent->get_extension(agent, RL_EXT_AGENT_METRICS) != nullptr) created.extensions |= wire::kHasMetrics;
+    if (agent->get_extension(agent, RL_EXT_AGENT_TABULAR_VALUES) != nullptr) created.extensions |= wire::kHasValues;
   }
   if (!wire::send_frame(kControlFd, wire::Msg::created, wire::encode_created(created))) finish(96);
   if (created.status != RL_STATUS_OK) finish(0);

@@ -18,7 +18,7 @@ namespace rl::isolation::worker {
 
 constexpr int kControlFd = 3, kShmFd = 4, kStatusFd = 5, kPluginFd = 6;
 
-[[noreturn]] void run_init(const wire::Config& config, sandbox::Report& report, bool pid_namespace);
-[[noreturn]] void run_server(const wire::Config& config, sandbox::Report& report, int init_pid);
+[[noreturn]] void run_init(wire::Config& config, sandbox::Report& report, bool pid_namespace);
+[[noreturn]] void run_server(wire::Config& config, sandbox::Report& report, int init_pid);
 
 }  // namespace rl::isolation::worker

@@ -138,7 +138,8 @@ void IsolatedAgents::set_descriptor(const isolation::DescriptorInfo& d) {
 }
 
 AgentHandle IsolatedAgents::create(const ParamSet& params, const rl_space_t& obs,
-                                   const rl_space_t& act, const HostServices&, uint64_t seed) {
+                                   const rl_space_t& act, const HostServices& host,
+                                   uint64_t seed) {
   isolation::AgentSpec spec;
   spec.plugin_path = file_;
   spec.agent_id = chosen_.id;
@@ -148,6 +149,7 @@ AgentHandle IsolatedAgents::create(const ParamSet& params, const rl_space_t& obs
   spec.seed = seed;
   spec.limits = limits_;
   spec.worker_path = worker_path_;
+  spec.host = host.c();  // its environment model, if offered, is copied to the worker
   agent_ = isolation::IsolatedAgent::spawn(spec);
   const rl_agent_t* a = agent_->agent();
   if (a == nullptr) {

@@ -11,8 +11,14 @@
 // (deadline, CPU, memory, output, forbidden system call, crash, bad reply)
 // the worker's process group is killed, the verdict recorded, and this and
 // every later call returns RL_STATUS_INTERNAL with the verdict's message.
-// The host's environment model (RL_HOST_EXT_ENV_MODEL, for DP agents) is not
-// offered across the boundary: such agents fail to create in isolation.
+// When `host` offers the environment's tabular model (RL_HOST_EXT_ENV_MODEL,
+// for DP agents), spawn() reads it whole (validated, at most
+// wire::kMaxModel = 64 MiB encoded) and sends it with the configuration; the
+// worker offers the same extension to the agent from its copy. A model too
+// large or broken is not offered: an agent that asks for it and then fails to
+// create gets internal_error with the reason. The proxy
+// offers RL_EXT_AGENT_STATE, RL_EXT_AGENT_METRICS and (for a discrete action
+// space) RL_EXT_AGENT_TABULAR_VALUES when the agent has them.
 #pragma once
 
 #include <rl/isolation/limits.hpp>
@@ -33,6 +39,9 @@ struct AgentSpec {
   uint64_t seed = 0;
   Limits limits{};
   std::string worker_path;  // the rlworker executable; empty: next to this program
+  // The host services given to the agent in process: only their environment
+  // model (if offered) crosses the boundary, copied. Borrowed for spawn().
+  const rl_host_t* host = nullptr;
 };
 
 class IsolatedAgent {
