@@ -40,6 +40,6 @@ set_target_properties(sub_clock PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINA
 
 rl_add_test(test_grade SOURCES grade_test.cpp LIBRARIES nlohmann_json::nlohmann_json
             DEPENDS rlhost rlworker rl_gridworld rl_td ${GRADE_SUBMISSION_TARGETS} iso_throw_escape iso_ctor_segv
-                    iso_ctor_busy iso_wrong_abi iso_no_entry iso_missing_dep)
+                    iso_ctor_busy iso_wrong_abi iso_no_entry iso_missing_dep iso_planner)
 target_compile_definitions(test_grade PRIVATE GRADE_SUBMISSION_DIR="${GRADE_SUBMISSION_DIR}"
                            GRADE_SCENARIO_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenarios")

@@ -18,35 +18,21 @@
 #include <string>
 #include <vector>
 
+#include "../isolation/cli.hpp"
+
 namespace fs = std::filesystem;
 using json = nlohmann::json;
 
 namespace {
 
-const std::string kHost = RL_HOST_EXE;
+using rl_test_cli::kHost;
+using rl_test_cli::read;
+using rl_test_cli::sh;
 const std::string kSubs = GRADE_SUBMISSION_DIR;
 const std::string kScenarios = GRADE_SCENARIO_DIR;
 const std::string kTestPlugins = RL_TEST_PLUGIN_DIR;
 
-std::string work_dir(const std::string& name) {
-  const std::string d = std::string(RL_BUILD_DIR) + "/grade_test/" + name;
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
-
-std::string read(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-// Runs a shell command; returns its exit status.
-int sh(const std::string& command) {
-  const int st = std::system(command.c_str());
-  return WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
-}
+std::string work_dir(const std::string& name) { return rl_test_cli::work_dir("grade_test", name); }
 
 std::string iso(const char* name) { return kTestPlugins + "/lib" + name + ".so"; }
 
@@ -103,23 +89,8 @@ void require_no_process_left(const std::set<long>& uids) {
 
 // A report without what differs from run to run: times, memory, and the
 // protections (which name each worker's own uid).
-json without_times(json j) {
-  if (j.is_object()) {
-    json out = json::object();
-    for (auto& [k, v] : j.items()) {
-      if (k == "cpu_seconds" || k == "wall_seconds" || k == "peak_memory_bytes" ||
-          k == "protections")
-        continue;
-      out[k] = without_times(v);
-    }
-    return out;
-  }
-  if (j.is_array()) {
-    json out = json::array();
-    for (auto& v : j) out.push_back(without_times(v));
-    return out;
-  }
-  return j;
+json without_times(const json& j) {
+  return rl_test_cli::without_keys(j, {"cpu_seconds", "wall_seconds", "peak_memory_bytes", "protections"});
 }
 
 size_t records_in(const std::string& dir) {
@@ -331,6 +302,25 @@ TEST_CASE("run --isolate: the same results as in process; a breach names its ver
   CHECK(help.find("By default run loads the agent's library into this process, for speed") !=
         std::string::npos);
   CHECK(help.find("--isolate") != std::string::npos);
+}
+
+TEST_CASE("grade: a dynamic-programming submission plans on the model carried to its worker") {
+  // A student's value iteration: it reads the environment's model through
+  // the host, which an isolated agent now gets too; it checks the model's
+  // BUFFER_TOO_SMALL contract in its worker, and walks the lecture's world in 4 moves.
+  const std::string out = work_dir("dp");
+  const std::string scenario = std::string(RL_SOURCE_DIR) + "/scenarios/tabular/lecture3x3-value-iteration.toml";
+  REQUIRE(sh(kHost + " grade --agent " + iso("iso_planner") + " " + scenario + " --seeds 2" + kRoomy +
+             " --out " + out + " --quiet") == 0);
+  const json report = json::parse(read(out + "/iso_planner/report.json"));
+  REQUIRE(report["runs"].size() == 2);
+  for (const auto& run : report["runs"]) {
+    INFO(run["message"].get<std::string>());
+    CHECK(run["verdict"] == "ok");
+    REQUIRE(run["checks"].size() == 3);
+    for (const auto& c : run["checks"]) CHECK(c["passed"] == true);
+  }
+  CHECK(report["passed"] == true);
 }
 
 TEST_CASE("run --isolate: an agent given by id is found by inspecting the plugin path in workers") {

@@ -2,6 +2,8 @@
 set(ISO_PLUGINS plugins)
 rl_add_test_plugin(iso_good SOURCES ${ISO_PLUGINS}/q_learning_agent.cpp)
 rl_add_test_plugin(iso_faulty SOURCES ${ISO_PLUGINS}/faulty_agent.cpp ${ISO_PLUGINS}/misbehave.cpp)
+rl_add_test_plugin(iso_planner SOURCES ${ISO_PLUGINS}/planner.cpp)
+rl_add_test_plugin(iso_bad_values SOURCES ${ISO_PLUGINS}/bad_values.cpp)
 rl_add_test_plugin(iso_throw_escape SOURCES ${ISO_PLUGINS}/throw_escape.cpp)
 rl_add_test_plugin(iso_ctor_segv SOURCES ${ISO_PLUGINS}/ctor_fault.cpp)
 target_compile_definitions(iso_ctor_segv PRIVATE CTOR_SEGV)
@@ -20,10 +22,15 @@ target_compile_definitions(iso_missing_dep PRIVATE MISSING_DEP)
 set_target_properties(iso_missing_dep PROPERTIES SKIP_BUILD_RPATH ON)
 
 set(ISO_TEST_PLUGINS iso_good iso_faulty iso_throw_escape iso_ctor_segv iso_ctor_busy iso_wrong_abi
-    iso_no_entry iso_missing_dep)
-rl_add_test(test_isolation SOURCES isolation_test.cpp wire_test.cpp
-            LIBRARIES rl::isolation rl_isolation_wire DEPENDS rlworker ${ISO_TEST_PLUGINS})
+    iso_no_entry iso_missing_dep iso_planner iso_bad_values)
+rl_add_test(test_isolation SOURCES isolation_test.cpp model_test.cpp wire_test.cpp
+            LIBRARIES rl::isolation rl_isolation_wire DEPENDS rlworker rl_dp ${ISO_TEST_PLUGINS})
 target_include_directories(test_isolation PRIVATE ${CMAKE_SOURCE_DIR}/host/isolation/src)
+
+# rlhost run --isolate against rlhost run, for tabular agents.
+find_package(nlohmann_json 3 REQUIRED)
+rl_add_test(test_isolation_runs SOURCES tabular_runs_test.cpp LIBRARIES nlohmann_json::nlohmann_json
+            DEPENDS rlhost rlworker rl_gridworld rl_dp rl_td iso_planner)
 
 # Fuzz target for the host's decoder of worker messages. With clang and
 # -DRL_FUZZ=ON it is a libFuzzer binary; otherwise a replay program that runs

@@ -2,6 +2,7 @@
 // survives, reports the right verdict with a useful message, leaves no
 // process behind, and the next well-behaved agent runs normally.
 #include "driver.hpp"
+#include "support.hpp"
 
 #include <rl/isolation/isolated_agent.hpp>
 
@@ -18,6 +19,11 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+using iso_test::kWorker;
+using iso_test::Params;
+using iso_test::plugin;
+using iso_test::short_limits;
+using iso_test::spawn;
 using rl::isolation::IsolatedAgent;
 using rl::isolation::Limits;
 using rl::isolation::Outcome;
@@ -25,58 +31,6 @@ using rl::isolation::Verdict;
 using rl::isolation::verdict_name;
 
 namespace {
-
-std::string plugin(const char* name) { return std::string(RL_TEST_PLUGIN_DIR) + "/lib" + name + ".so"; }
-const std::string kWorker = std::string(RL_BUILD_DIR) + "/bin/rlworker";
-
-// Short limits keep the whole suite fast.
-Limits short_limits() {
-  Limits l;
-  l.call_seconds = 2.0;  // generous: the test machine is shared
-  l.run_seconds = 20.0;
-  l.cpu_seconds = 3.0;
-  l.memory_bytes = 256ull << 20;
-  l.file_bytes = 8ull << 20;
-  l.output_bytes = 1ull << 20;
-  l.processes = 16;
-  return l;
-}
-
-// Parameters with owned strings.
-struct Params {
-  std::vector<std::string> keep;
-  std::vector<rl_param_value_t> items;
-  Params& str(const char* name, const std::string& value) {
-    keep.push_back(value);
-    rl_param_value_t v{};
-    v.name = name;
-    v.type = RL_PARAM_STRING;
-    items.push_back(v);
-    return *this;
-  }
-  Params& integer(const char* name, int64_t value) {
-    rl_param_value_t v{};
-    v.name = name;
-    v.type = RL_PARAM_INT;
-    v.integer = value;
-    items.push_back(v);
-    return *this;
-  }
-  Params& real(const char* name, double value) {
-    rl_param_value_t v{};
-    v.name = name;
-    v.type = RL_PARAM_REAL;
-    v.real = value;
-    items.push_back(v);
-    return *this;
-  }
-  rl_params_t view() {
-    size_t k = 0;
-    for (auto& v : items)
-      if (v.type == RL_PARAM_STRING) v.string = {keep[k].data(), keep[k].size()}, ++k;
-    return {items.data(), items.size()};
-  }
-};
 
 Params faulty(const std::string& fault, const std::string& where = "act", const std::string& path = "") {
   Params p;
@@ -88,21 +42,6 @@ Params q_params(double epsilon = 0.1) {
   Params p;
   p.real("alpha", 0.5).real("gamma", 0.9).real("epsilon", epsilon);
   return p;
-}
-
-std::unique_ptr<IsolatedAgent> spawn(const std::string& so, const char* id, Params params, uint64_t seed = 1,
-                                     Limits limits = short_limits()) {
-  iso_test::Corridor env;
-  rl::isolation::AgentSpec spec;
-  spec.plugin_path = so;
-  spec.agent_id = id;
-  spec.params = params.view();
-  spec.observation_space = env.observation_space();
-  spec.action_space = iso_test::Corridor::action_space();
-  spec.seed = seed;
-  spec.limits = limits;
-  spec.worker_path = kWorker;
-  return IsolatedAgent::spawn(spec);
 }
 
 // The unique uid the worker ran under, from its list of protections.

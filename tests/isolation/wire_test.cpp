@@ -1,4 +1,5 @@
 // The host's decoders of worker messages reject what they must.
+#include "support.hpp"
 #include "wire.hpp"
 
 #include <catch2/catch.hpp>
@@ -6,6 +7,7 @@
 #include <cmath>
 #include <limits>
 
+using iso_test::model_outcome;
 using namespace rl::isolation;
 
 TEST_CASE("wire: messages round-trip") {
@@ -81,4 +83,164 @@ TEST_CASE("wire: replies and actions are checked") {
   CHECK(wire::check_action(in, box).empty());
   CHECK_FALSE(wire::check_action(out, box).empty());
   CHECK_FALSE(wire::check_action(inf, box).empty());
+}
+
+namespace {
+
+
+// 2 states, 2 actions; (1, *) is terminal.
+wire::EnvModel small_model() {
+  wire::EnvModel m;
+  m.states = 2;
+  m.actions = 2;
+  m.outcomes = {model_outcome(0.75, 1, 1.5, 1), model_outcome(0.25, 0, -0.5, 0), model_outcome(1, 0, 0, 0),
+                model_outcome(1, 1, 0, 1), model_outcome(1, 1, 0, 1)};
+  m.begin = {0, 2, 3, 4, 5};
+  return m;
+}
+
+}  // namespace
+
+TEST_CASE("wire: the environment model round-trips and every fault is rejected") {
+  const wire::EnvModel m = small_model();
+  const auto bytes = wire::encode_env_model(m);
+  CHECK(bytes.size() == wire::kModelHeaderBytes + 4 * wire::kModelPairBytes + 5 * wire::kModelOutcomeBytes);
+  const wire::EnvModel back = wire::decode_env_model(bytes.data(), bytes.size());
+  CHECK(back.states == 2);
+  CHECK(back.actions == 2);
+  CHECK(back.begin == m.begin);
+  REQUIRE(back.outcomes.size() == m.outcomes.size());
+  CHECK(std::memcmp(back.outcomes.data(), m.outcomes.data(), m.outcomes.size() * sizeof m.outcomes[0]) == 0);
+  CHECK(back.at(0, 0).size() == 2);
+  CHECK(back.at(0, 1)[0].next_state == 0);
+
+  // Every truncation, and a trailing byte.
+  for (size_t n = 0; n < bytes.size(); ++n)
+    CHECK_THROWS_AS(wire::decode_env_model(bytes.data(), n), wire::DecodeError);
+  auto longer = bytes;
+  longer.push_back(0);
+  CHECK_THROWS_AS(wire::decode_env_model(longer.data(), longer.size()), wire::DecodeError);
+
+  auto rejects = [](wire::EnvModel bad, const std::string& needle) {
+    const auto b = wire::encode_env_model(bad);
+    try {
+      (void)wire::decode_env_model(b.data(), b.size());
+      FAIL("accepted: " << needle);
+    } catch (const wire::DecodeError& e) {
+      INFO(e.what());
+      CHECK(std::string(e.what()).find(needle) != std::string::npos);
+    }
+  };
+  const double nan = std::nan("");
+  wire::EnvModel bad = small_model();
+  bad.outcomes[2].probability = nan;
+  rejects(bad, "state 0, action 1: outcome 0: probability nan");
+  bad = small_model();
+  bad.outcomes[1].probability = -0.25;
+  bad.outcomes[0].probability = 1.25;
+  rejects(bad, "probability 1.25");
+  bad = small_model();
+  bad.outcomes[3].next_state = 2;
+  rejects(bad, "state 1, action 0: outcome 0: next state 2 is not below the 2 states");
+  bad = small_model();
+  bad.outcomes[4].reward = std::numeric_limits<double>::infinity();
+  rejects(bad, "reward inf is not finite");
+  bad = small_model();
+  bad.outcomes[1].probability = 0.2;
+  rejects(bad, "the probabilities sum to 0.95");
+  bad = small_model();
+  bad.outcomes[0].terminal = 2;
+  rejects(bad, "terminal flag 2");
+  bad = small_model();
+  bad.outcomes.erase(bad.outcomes.begin() + 2);  // (0, 1) without outcomes: the count 0 is refused
+  bad.begin = {0, 2, 2, 3, 4};
+  rejects(bad, "bad outcome count 0");
+  bad = small_model();
+  bad.states = 0;
+  rejects(bad, "without states or actions");
+
+  // A size that cannot fit its bytes is refused before anything is allocated.
+  wire::Encoder e;
+  e.u64(1ull << 40);
+  e.u64(1ull << 40);
+  CHECK_THROWS_WITH(wire::decode_env_model(e.bytes().data(), e.bytes().size()),
+                    Catch::Contains("does not fit in 16 bytes"));
+  wire::Encoder overflow;
+  overflow.u64(1ull << 63);
+  overflow.u64(4);
+  for (int i = 0; i < 64; ++i) overflow.u32(0);
+  CHECK_THROWS_AS(wire::decode_env_model(overflow.bytes().data(), overflow.bytes().size()), wire::DecodeError);
+
+  // check_outcomes on its own.
+  const rl_model_outcome_t fine[] = {model_outcome(0.5, 0, 0, 0), model_outcome(0.5, 1, 1, 1)};
+  CHECK(wire::check_outcomes(fine, 2).empty());
+  CHECK_FALSE(wire::check_outcomes(fine, 1).empty());
+  CHECK_FALSE(wire::check_outcomes({}, 2).empty());
+}
+
+TEST_CASE("wire: the configuration carries the model") {
+  wire::Config c;
+  c.agent_id = "value_iteration";
+  c.env_model = wire::encode_env_model(small_model());
+  const auto bytes = wire::encode_config(c);
+  const wire::Config back = wire::decode_config(bytes.data(), bytes.size());
+  CHECK(back.agent_id == "value_iteration");
+  CHECK(back.env_model == c.env_model);
+  c.env_model.clear();
+  const auto none = wire::encode_config(c);
+  CHECK(wire::decode_config(none.data(), none.size()).env_model.empty());
+}
+
+TEST_CASE("wire: tabular values round-trip and are checked") {
+  wire::ExtReply r;
+  r.status = RL_STATUS_OK;
+  r.values = {0.5, -1, 2};
+  r.greedy = {0, 1, 2};
+  const auto bytes = wire::encode_ext_reply(r);
+  const wire::ExtReply back = wire::decode_ext_reply(bytes.data(), bytes.size());
+  CHECK(back.values == r.values);
+  CHECK(back.greedy == r.greedy);
+  for (size_t n = 0; n < bytes.size(); ++n)
+    CHECK_THROWS_AS(wire::decode_ext_reply(bytes.data(), n), wire::DecodeError);
+
+  // As many greedy actions as values, and no more than kMaxValues.
+  wire::ExtReply uneven = r;
+  uneven.greedy.pop_back();
+  const auto ub = wire::encode_ext_reply(uneven);
+  CHECK_THROWS_AS(wire::decode_ext_reply(ub.data(), ub.size()), wire::DecodeError);
+  wire::Encoder e;
+  e.u32(RL_STATUS_OK);
+  e.str("");
+  e.u32(0);  // metrics
+  e.u32(0);  // data
+  e.u32(wire::kMaxValues + 1);
+  CHECK_THROWS_WITH(wire::decode_ext_reply(e.bytes().data(), e.bytes().size()), Catch::Contains("exceeds"));
+
+  rl_space_t d{};
+  d.kind = RL_SPACE_DISCRETE;
+  d.n = 3;
+  d.size = 1;
+  CHECK(wire::check_tabular_values(r.values, r.greedy, d).empty());
+  CHECK(wire::check_tabular_values({std::nan("")}, {0}, d).find("state 0 is nan") != std::string::npos);
+  CHECK(wire::check_tabular_values({0, -std::numeric_limits<double>::infinity()}, {0, 0}, d)
+            .find("state 1 is -inf") != std::string::npos);
+  CHECK(wire::check_tabular_values({0}, {3}, d).find("outside the action space [0, 3)") != std::string::npos);
+  CHECK(wire::check_tabular_values({0}, {-1}, d).find("is -1, outside") != std::string::npos);
+  CHECK_FALSE(wire::check_tabular_values({0, 1}, {0}, d).empty());
+  rl_space_t box = d;
+  box.kind = RL_SPACE_BOX;
+  CHECK(wire::check_tabular_values({0}, {0}, box).find("discrete") != std::string::npos);
+
+  // The extension bit and the call are known; others are not.
+  wire::Created c{RL_STATUS_OK, "", wire::kHasState | wire::kHasMetrics | wire::kHasValues};
+  const auto cb = wire::encode_created(c);
+  CHECK(wire::decode_created(cb.data(), cb.size()).extensions == 7);
+  c.extensions = 8;
+  const auto cb8 = wire::encode_created(c);
+  CHECK_THROWS_AS(wire::decode_created(cb8.data(), cb8.size()), wire::DecodeError);
+  const auto req = wire::encode_ext_request({wire::Ext::values, {}});
+  CHECK(wire::decode_ext_request(req.data(), req.size()).kind == wire::Ext::values);
+  auto unknown = req;
+  unknown[0] = 5;
+  CHECK_THROWS_AS(wire::decode_ext_request(unknown.data(), unknown.size()), wire::DecodeError);
 }
