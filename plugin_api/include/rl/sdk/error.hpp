@@ -32,13 +32,14 @@ inline void write_error(rl_error_t* err, const char* message) noexcept {
   std::snprintf(err->message, sizeof err->message, "%s", message);
 }
 
-// Runs `body` and converts any exception into a status; nothing unwinds
-// across the C boundary.
-template <class Body>
-rl_status_t guard(rl_error_t* err, Body&& body) noexcept {
+namespace detail {
+
+// The status and message of the exception being handled; call it only from
+// inside a catch block. Out of line and cold, so that the try blocks on the
+// hot paths stay small enough to inline.
+[[gnu::cold, gnu::noinline]] inline rl_status_t exception_status(rl_error_t* err) noexcept {
   try {
-    body();
-    return RL_STATUS_OK;
+    throw;
   } catch (const Error& e) {
     write_error(err, e.what());
     return e.status();
@@ -55,6 +56,25 @@ rl_status_t guard(rl_error_t* err, Body&& body) noexcept {
     write_error(err, "unknown exception");
     return RL_STATUS_INTERNAL;
   }
+}
+
+}  // namespace detail
+
+// Runs `body` and converts any exception into a status; nothing unwinds
+// across the C boundary. Always inlined, so that `body` is too.
+template <class Body>
+[[gnu::always_inline]] inline rl_status_t guard(rl_error_t* err, Body&& body) noexcept {
+  try {
+    body();
+    return RL_STATUS_OK;
+  } catch (...) {
+    return detail::exception_status(err);
+  }
+}
+
+// Throws Error(status, message); out of line, for the checks on hot paths.
+[[noreturn, gnu::cold, gnu::noinline]] inline void fail(rl_status_t status, const char* message) {
+  throw Error(status, message);
 }
 
 }  // namespace rl::sdk

@@ -162,10 +162,14 @@ inline rl_status_t copy_metrics(const std::vector<Metric>& metrics, rl_metric_t*
   return RL_STATUS_OK;
 }
 
+[[noreturn, gnu::cold, gnu::noinline]] inline void throw_length(size_t got, uint64_t want,
+                                                               const char* what) {
+  throw invalid_argument(std::string(what) + " has " + std::to_string(got) +
+                         " elements; the space needs " + std::to_string(want));
+}
 inline void check_length(size_t got, uint64_t want, const char* what) {
-  if (got != want)
-    throw invalid_argument(std::string(what) + " has " + std::to_string(got) +
-                           " elements; the space needs " + std::to_string(want));
+  if (got != want) [[unlikely]]
+    throw_length(got, want, what);
 }
 
 template <class T>
@@ -204,13 +208,14 @@ struct EnvBox {
                           rl_error_t* err) {
     auto& b = of(env);
     return guard(err, [&] {
-      if (b.phase == Phase::Created) throw Error(RL_STATUS_CALL_ORDER, "step before reset");
-      if (b.phase == Phase::Ended)
-        throw Error(RL_STATUS_CALL_ORDER, "step after the episode ended; call reset first");
+      if (b.phase != Phase::Running) [[unlikely]]
+        fail(RL_STATUS_CALL_ORDER, b.phase == Phase::Created
+                                       ? "step before reset"
+                                       : "step after the episode ended; call reset first");
       check_length(obs_len, b.observation_c.size, "the observation buffer");
       const std::span<const double> a(action, action_len);
-      if (!b.action_space.contains(a))
-        throw invalid_argument("action outside the action space");
+      if (!b.action_space.contains(a)) [[unlikely]]
+        fail(RL_STATUS_INVALID_ARGUMENT, "action outside the action space");
       const StepResult r = b.impl->step(a, std::span<double>(obs, obs_len));
       *result = {};
       result->reward = r.reward;
@@ -354,7 +359,8 @@ struct AgentBox {
                          uint8_t explore, double* action, size_t action_len, rl_error_t* err) {
     auto& b = of(agent);
     return guard(err, [&] {
-      if (b.phase == Phase::Idle) throw Error(RL_STATUS_CALL_ORDER, "act outside an episode");
+      if (b.phase == Phase::Idle) [[unlikely]]
+        fail(RL_STATUS_CALL_ORDER, "act outside an episode");
       check_length(obs_len, b.observation_space.size(), "the observation");
       check_length(action_len, b.action_space.size(), "the action buffer");
       b.impl->act(std::span<const double>(obs, obs_len), explore != 0,
@@ -365,9 +371,8 @@ struct AgentBox {
   static rl_status_t observe(const rl_agent_t* agent, const rl_transition_t* t, rl_error_t* err) {
     auto& b = of(agent);
     return guard(err, [&] {
-      if (b.phase != Phase::Acted || !b.training)
-        throw Error(RL_STATUS_CALL_ORDER,
-                    "observe must follow act, in a training episode, once per act");
+      if (b.phase != Phase::Acted || !b.training) [[unlikely]]
+        fail(RL_STATUS_CALL_ORDER, "observe must follow act, in a training episode, once per act");
       check_length(t->action_length, b.action_space.size(), "the transition's action");
       check_length(t->observation_length, b.observation_space.size(),
                    "the transition's next observation");

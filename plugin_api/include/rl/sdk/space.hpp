@@ -20,6 +20,7 @@ class Space {
     Space s;
     s.kind_ = RL_SPACE_DISCRETE;
     s.n_ = n;
+    s.n_double_ = static_cast<double>(n);
     return s;
   }
   // A box of the given shape; `low` and `high` have one element per entry
@@ -38,6 +39,7 @@ class Space {
       if (!(low[i] <= high[i])) throw invalid_argument("box bounds need low <= high");
     Space s;
     s.kind_ = RL_SPACE_BOX;
+    s.size_ = size;
     s.shape_ = std::move(shape);
     s.low_ = std::move(low);
     s.high_ = std::move(high);
@@ -62,12 +64,7 @@ class Space {
   const std::vector<double>& low() const { return low_; }
   const std::vector<double>& high() const { return high_; }
   // Number of doubles in a flat value.
-  uint64_t size() const {
-    if (is_discrete()) return 1;
-    uint64_t size = 1;
-    for (auto d : shape_) size *= d;
-    return size;
-  }
+  uint64_t size() const { return size_; }
 
   // True when `value` lies in the space (discrete: an integer in [0, n);
   // box: finite and within the bounds).
@@ -75,7 +72,7 @@ class Space {
     if (is_discrete()) {
       if (value.size() != 1) return false;
       const double x = value[0];
-      return x >= 0.0 && x < static_cast<double>(n_) &&
+      return x >= 0.0 && x < n_double_ &&
              x == static_cast<double>(static_cast<uint64_t>(x));
     }
     if (value.size() != size()) return false;
@@ -103,6 +100,8 @@ class Space {
  private:
   uint32_t kind_ = RL_SPACE_DISCRETE;
   uint64_t n_ = 1;
+  double n_double_ = 1.0;
+  uint64_t size_ = 1;  // elements of a flat value
   std::vector<uint64_t> shape_;
   std::vector<double> low_, high_;
 };
