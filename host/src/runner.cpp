@@ -80,7 +80,7 @@ class Episodes {
  public:
   Episodes(const rl_env_t* env, const rl_agent_t* agent, const std::string& env_name,
            const std::string& agent_name, const rl_space_t& obs_space, const rl_space_t& act_space,
-           uint64_t seed)
+           uint64_t seed, bool discrete_calls)
       : env_(env),
         agent_(agent),
         env_name_(env_name),
@@ -90,7 +90,22 @@ class Episodes {
         seed_(seed),
         obs_(obs_space.size),
         next_obs_(obs_space.size),
-        action_(act_space.size) {}
+        action_(act_space.size) {
+    if (!discrete_calls || obs_space.kind != RL_SPACE_DISCRETE ||
+        act_space.kind != RL_SPACE_DISCRETE)
+      return;
+    const auto* de = env->get_extension ? static_cast<const rl_env_discrete_t*>(
+                                              env->get_extension(env, RL_EXT_ENV_DISCRETE))
+                                        : nullptr;
+    const auto* da = agent->get_extension ? static_cast<const rl_agent_discrete_t*>(
+                                                agent->get_extension(agent, RL_EXT_AGENT_DISCRETE))
+                                          : nullptr;
+    if (de != nullptr && de->step != nullptr && da != nullptr && da->act != nullptr &&
+        da->observe != nullptr) {
+      discrete_env_ = de;
+      discrete_agent_ = da;
+    }
+  }
 
   // Runs one episode of at most `max_steps` steps (and at most `step_budget`
   // when >= 0). Returns its record (metrics filled by the caller).
@@ -104,34 +119,10 @@ class Episodes {
 
     EpisodeRecord rec{training, index, 0, 0.0, {}};
     const int64_t limit = step_budget >= 0 ? std::min(max_steps, step_budget) : max_steps;
-    // The hot loop: three calls per step and the action's check, nothing else.
-    double *obs = obs_.data(), *next = next_obs_.data(), *action = action_.data();
-    const size_t obs_size = obs_.size(), action_size = action_.size();
-    rl_transition_t t{};
-    t.action = action;
-    t.action_length = action_size;
-    t.observation_length = obs_size;
-    rl_step_result_t r{};
-    while (rec.steps < limit) {
-      check_status(agent_->act(agent_, obs, obs_size, training, action, action_size, &err), err,
-                   agent_name_, "act");
-      if (!space_contains(act_space_, action)) [[unlikely]]
-        invalid_action(training, index, rec.steps);
-      r = {};
-      check_status(env_->step(env_, action, action_size, next, obs_size, &r, &err), err, env_name_,
-                   "step");
-      ++rec.steps;
-      rec.episode_return += r.reward;
-      if (training) {
-        t.reward = r.reward;
-        t.next_observation = next;
-        t.terminated = r.terminated;
-        t.truncated = !r.terminated && (r.truncated || rec.steps >= limit);
-        check_status(agent_->observe(agent_, &t, &err), err, agent_name_, "observe");
-      }
-      std::swap(obs, next);
-      if (r.terminated || r.truncated) break;
-    }
+    const rl_step_result_t r =
+        discrete_env_ != nullptr
+            ? steps(DiscreteCalls(*this, first_state()), training, index, limit, rec, err)
+            : steps(DoubleCalls(*this), training, index, limit, rec, err);
     uint32_t reason = RL_EPISODE_TIME_LIMIT;
     if (r.terminated)
       reason = RL_EPISODE_TERMINATED;
@@ -148,9 +139,108 @@ class Episodes {
   const rl_agent_t* agent_;
   const std::string& env_name_;
   const std::string& agent_name_;
-  [[noreturn]] void invalid_action(bool training, int64_t index, int64_t step) const {
-    throw PluginError(agent_name_ + " returned the action " +
-                      value_text(act_space_, action_.data()) + ", outside the action space " +
+  // The hot loop: the agent's act, the action's check, the env's step and
+  // (training) the agent's observe, nothing else. `calls` makes them with
+  // values as doubles or, when both sides offer it, as integers.
+  template <class Calls>
+  rl_step_result_t steps(Calls calls, bool training, int64_t index, int64_t limit,
+                         EpisodeRecord& rec, rl_error_t& err) {
+    rl_step_result_t r{};
+    while (rec.steps < limit) {
+      calls.act(training, err);
+      if (!calls.action_in_space()) [[unlikely]]
+        invalid_action(calls.action_text(), training, index, rec.steps);
+      r = {};
+      calls.step(r, err);
+      ++rec.steps;
+      rec.episode_return += r.reward;
+      if (training)
+        calls.observe(r, !r.terminated && (r.truncated || rec.steps >= limit), err);
+      calls.advance();
+      if (r.terminated || r.truncated) break;
+    }
+    return r;
+  }
+
+  // Per-step calls with observations and actions as doubles (any spaces).
+  class DoubleCalls {
+   public:
+    explicit DoubleCalls(Episodes& e)
+        : e_(e), obs_(e.obs_.data()), next_(e.next_obs_.data()), action_(e.action_.data()) {
+      t_.action = action_;
+      t_.action_length = e.action_.size();
+      t_.observation_length = e.obs_.size();
+    }
+    void act(bool explore, rl_error_t& err) {
+      check_status(e_.agent_->act(e_.agent_, obs_, t_.observation_length, explore, action_,
+                                  t_.action_length, &err),
+                   err, e_.agent_name_, "act");
+    }
+    bool action_in_space() const { return space_contains(e_.act_space_, action_); }
+    std::string action_text() const { return value_text(e_.act_space_, action_); }
+    void step(rl_step_result_t& r, rl_error_t& err) {
+      check_status(e_.env_->step(e_.env_, action_, t_.action_length, next_, t_.observation_length,
+                                 &r, &err),
+                   err, e_.env_name_, "step");
+    }
+    void observe(const rl_step_result_t& r, bool truncated, rl_error_t& err) {
+      t_.reward = r.reward;
+      t_.next_observation = next_;
+      t_.terminated = r.terminated;
+      t_.truncated = truncated;
+      check_status(e_.agent_->observe(e_.agent_, &t_, &err), err, e_.agent_name_, "observe");
+    }
+    void advance() { std::swap(obs_, next_); }
+
+   private:
+    Episodes& e_;
+    double *obs_, *next_, *action_;
+    rl_transition_t t_{};
+  };
+
+  // The same with integer states and actions (RL_EXT_ENV_DISCRETE and
+  // RL_EXT_AGENT_DISCRETE), which spares both sides a conversion per value.
+  class DiscreteCalls {
+   public:
+    DiscreteCalls(Episodes& e, uint64_t state) : e_(e), state_(state) {}
+    void act(bool explore, rl_error_t& err) {
+      check_status(e_.discrete_agent_->act(e_.agent_, state_, explore, &action_, &err), err,
+                   e_.agent_name_, "act");
+    }
+    bool action_in_space() const { return action_ < e_.act_space_.n; }
+    std::string action_text() const { return std::to_string(action_); }
+    void step(rl_step_result_t& r, rl_error_t& err) {
+      check_status(e_.discrete_env_->step(e_.env_, action_, &next_, &r, &err), err, e_.env_name_,
+                   "step");
+      if (next_ >= e_.obs_space_.n) [[unlikely]]
+        e_.invalid_state(std::to_string(next_), "step");
+    }
+    void observe(const rl_step_result_t& r, bool truncated, rl_error_t& err) {
+      const rl_discrete_transition_t t{action_, r.reward, next_, r.terminated, truncated, {}};
+      check_status(e_.discrete_agent_->observe(e_.agent_, &t, &err), err, e_.agent_name_,
+                   "observe");
+    }
+    void advance() { state_ = next_; }
+
+   private:
+    Episodes& e_;
+    uint64_t state_, next_ = 0, action_ = 0;
+  };
+
+  // The reset's observation as a state, for the discrete calls.
+  uint64_t first_state() const {
+    if (!space_contains(obs_space_, obs_.data()))
+      invalid_state(value_text(obs_space_, obs_.data()), "reset");
+    return static_cast<uint64_t>(obs_[0]);
+  }
+  [[noreturn]] void invalid_state(const std::string& state, const char* call) const {
+    throw PluginError(env_name_ + ": " + call + " returned the observation " + state +
+                      ", outside the observation space " + describe_space(obs_space_));
+  }
+  [[noreturn]] void invalid_action(const std::string& action, bool training, int64_t index,
+                                   int64_t step) const {
+    throw PluginError(agent_name_ + " returned the action " + action +
+                      ", outside the action space " +
                       describe_space(act_space_) + " (" + (training ? "training" : "evaluation") +
                       " episode " + std::to_string(index) + ", step " + std::to_string(step) + ")");
   }
@@ -159,6 +249,9 @@ class Episodes {
   const rl_space_t& act_space_;
   uint64_t seed_;
   std::vector<double> obs_, next_obs_, action_;
+  // Both offered, and both spaces discrete: the steps go through these.
+  const rl_env_discrete_t* discrete_env_ = nullptr;
+  const rl_agent_discrete_t* discrete_agent_ = nullptr;
 };
 
 void read_agent_metrics(const rl_agent_t* agent, const std::string& name, RunResult& out) {
@@ -272,7 +365,8 @@ RunResult run_scenario(const Scenario& s, Registry& registry, const RunOptions& 
   for (const auto& m : read_metrics(env.get(), env_name)) out.metric_names.emplace_back(m.name);
   const size_t metric_count = out.metric_names.size();
 
-  Episodes episodes(env.get(), agent.get(), env_name, agent_name, obs_space, act_space, s.seed);
+  Episodes episodes(env.get(), agent.get(), env_name, agent_name, obs_space, act_space, s.seed,
+                    options.discrete_calls);
   auto finish_episode = [&](EpisodeRecord rec) {
     const auto m = read_metrics(env.get(), env_name);
     if (m.size() != metric_count)

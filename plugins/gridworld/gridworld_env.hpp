@@ -11,6 +11,7 @@
 namespace rl::gridworld {
 
 class GridWorld final : public sdk::Env,
+                        public sdk::DiscreteEnv,
                         public sdk::TabularModel,
                         public sdk::AnsiRender,
                         public sdk::Checkpointable {
@@ -23,8 +24,15 @@ class GridWorld final : public sdk::Env,
   sdk::Space action_space() const override { return sdk::Space::discrete(dynamics_.actions()); }
   void reset(uint64_t seed, std::span<double> observation) override;
   sdk::StepResult step(std::span<const double> action, std::span<double> observation) override {
-    const Outcome& o = step(static_cast<uint32_t>(action[0]));
-    observation[0] = o.next;
+    uint64_t state;
+    const sdk::StepResult r = step_discrete(static_cast<uint64_t>(action[0]), state);
+    observation[0] = static_cast<double>(state);
+    return r;
+  }
+  // sdk::DiscreteEnv
+  sdk::StepResult step_discrete(uint64_t action, uint64_t& state) override {
+    const Outcome& o = step(static_cast<uint32_t>(action));
+    state = o.next;
     return {o.reward, o.terminal != 0, false};
   }
   void episode_metrics(std::vector<sdk::Metric>& out) const override;

@@ -20,7 +20,7 @@ void MonteCarlo::begin_episode(bool training) {
 
 // "Generate an episode following π: S_0, A_0, R_1, ..., S_{T−1}, A_{T−1}, R_T"
 // (π ε-greedy in Q, so ε-soft; act is the base's).
-void MonteCarlo::observe(const sdk::Transition& transition) {
+void MonteCarlo::observe_discrete(const sdk::DiscreteTransition& transition) {
   episode_.push_back({s_ * q_.actions() + a_, transition.reward});
 }
 

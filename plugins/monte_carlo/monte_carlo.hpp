@@ -15,7 +15,7 @@ class MonteCarlo final : public tabular::ControlAgent {
 
   void begin_episode(bool training) override;
   // Records S_t, A_t, R_{t+1}; learning waits for the episode's end.
-  void observe(const sdk::Transition& transition) override;
+  void observe_discrete(const sdk::DiscreteTransition& transition) override;
   // Updates q from the returns of the episode just generated (unless the
   // host aborted it). An episode cut short (truncated or time limit) is
   // learned from too: its returns stop where it stopped.

@@ -11,7 +11,7 @@ class ExpectedSarsa final : public tabular::ControlAgent {
   ExpectedSarsa(const sdk::Params& params, const sdk::Space& observation,
                 const sdk::Space& action, const sdk::Host& host, uint64_t seed);
 
-  void observe(const sdk::Transition& transition) override;
+  void observe_discrete(const sdk::DiscreteTransition& transition) override;
 };
 
 }  // namespace rl::td

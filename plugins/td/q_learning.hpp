@@ -11,7 +11,7 @@ class QLearning final : public tabular::ControlAgent {
             const sdk::Host& host, uint64_t seed);
 
   // Acting is the base's: "Choose A from S using policy derived from Q (ε-greedy)".
-  void observe(const sdk::Transition& transition) override;
+  void observe_discrete(const sdk::DiscreteTransition& transition) override;
 };
 
 }  // namespace rl::td

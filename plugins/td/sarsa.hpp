@@ -11,8 +11,8 @@ class Sarsa final : public tabular::ControlAgent {
         const sdk::Host& host, uint64_t seed);
 
   void begin_episode(bool training) override;
-  void act(std::span<const double> observation, bool explore, std::span<double> action) override;
-  void observe(const sdk::Transition& transition) override;
+  uint64_t act_discrete(uint64_t s, bool explore) override;
+  void observe_discrete(const sdk::DiscreteTransition& transition) override;
 
  private:
   // A' chosen from S' during the last update, taken by the next act.

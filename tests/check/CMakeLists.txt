@@ -14,6 +14,7 @@ rl_add_test_plugin(rl_check_hang_reset SOURCES plugins/hang_reset.cpp)
 rl_add_test_plugin(rl_check_shifting_metrics SOURCES plugins/shifting_metrics.cpp)
 rl_add_test_plugin(rl_check_env_lossy_state SOURCES plugins/env_lossy_state.cpp)
 rl_add_test_plugin(rl_check_save_counter SOURCES plugins/save_counter.cpp)
+rl_add_test_plugin(rl_check_discrete_mismatch SOURCES plugins/discrete_mismatch.cpp)
 # Plain-C plugins built once per flaw (see the first comment of each file).
 set(rl_check_c_flaws)
 foreach(flaw step_before_reset step_after_end accept_bad_action metrics_capacity)
@@ -41,7 +42,7 @@ rl_add_test(test_check
           rl_check_bad_schema rl_check_out_of_space rl_check_shared_counter
           rl_check_lossy_checkpoint rl_check_model_agent
           rl_check_crash_step rl_check_hang_reset rl_check_shifting_metrics
-          rl_check_env_lossy_state rl_check_save_counter)
+          rl_check_env_lossy_state rl_check_save_counter rl_check_discrete_mismatch)
 # "every plugin library in the tree conforms" checks them all.
 get_property(rl_all_plugins GLOBAL PROPERTY RL_PLUGINS)
 add_dependencies(test_check ${rl_all_plugins})

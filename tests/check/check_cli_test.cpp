@@ -158,6 +158,8 @@ TEST_CASE("check: each flawed plugin fails exactly the checks that catch its fla
       {"shifting_metrics",
        {"[shifting_metrics] env.metrics_fixed_names", "[shifting_metrics] env.metrics_success"}},
       {"env_lossy_state", {"[env_lossy_state] env.state_resume"}},
+      {"discrete_mismatch",
+       {"[discrete_env] env.discrete_steps", "[discrete_agent] agent[d6/d3].discrete_calls"}},
       {"save_counter",
        {"[save_counter] agent[d6/d3].state_round_trip",
         "[save_counter] agent[b3/d3].state_round_trip"}},

@@ -90,3 +90,31 @@ TEST_CASE("cliff walking: Sarsa's online return beats Q-learning's (S&B figure 6
     CHECK(sarsa > q + 10.0);
   }
 }
+
+TEST_CASE("the integer calls and the double-valued calls give the same runs, bit for bit") {
+  // Every tabular control agent on slippery FrozenLake 4x4 and on cliff
+  // walking, through RL_EXT_*_DISCRETE (the default) and without it.
+  for (const char* file :
+       {"tabular/frozenlake4x4-q-learning.toml", "tabular/frozenlake4x4-sarsa.toml",
+        "tabular/frozenlake4x4-expected-sarsa.toml", "tabular/frozenlake4x4-monte-carlo.toml",
+        "tabular/cliffwalking-sarsa.toml"}) {
+    INFO(file);
+    const Scenario s = load_scenario(scenario_path(file), {{"train.episodes", "300"}});
+    Registry registry({RL_PLUGIN_DIR});
+    RunOptions doubles;
+    doubles.discrete_calls = false;
+    const RunResult a = run_scenario(s, registry, {});
+    const RunResult b = run_scenario(s, registry, doubles);
+    REQUIRE(a.episodes.size() == b.episodes.size());
+    for (size_t i = 0; i < a.episodes.size(); ++i) {
+      INFO("episode record " << i);
+      CHECK(a.episodes[i].steps == b.episodes[i].steps);
+      CHECK(a.episodes[i].episode_return == b.episodes[i].episode_return);
+      CHECK(a.episodes[i].metrics == b.episodes[i].metrics);
+    }
+    REQUIRE(a.values.has_value());
+    CHECK(*a.values == *b.values);
+    CHECK(a.policy == b.policy);
+    CHECK(a.agent_metrics == b.agent_metrics);
+  }
+}

@@ -100,6 +100,39 @@ class AgentCheck {
     return out;
   }
 
+  // RL_EXT_AGENT_DISCRETE must choose what act chooses, call for call.
+  void discrete_calls(const Combo& c, const std::string& p, uint64_t seed, uint64_t env_seed,
+                      const ScriptRun& reference) {
+    Created d = create(c, *host_, seed);
+    if (!d.agent) return;
+    const rl_agent_t* a = d.agent.get();
+    const auto* ext =
+        static_cast<const rl_agent_discrete_t*>(a->get_extension(a, RL_EXT_AGENT_DISCRETE));
+    if (ext == nullptr) {
+      report_.skip(scope_, p + "discrete_calls", "no " RL_EXT_AGENT_DISCRETE " extension for these spaces");
+      return;
+    }
+    if (c.observation.kind != RL_SPACE_DISCRETE || c.action.kind != RL_SPACE_DISCRETE ||
+        ext->act == nullptr || ext->observe == nullptr) {
+      report_.fail(scope_, p + "discrete_calls",
+                   ext->act == nullptr || ext->observe == nullptr
+                       ? "the extension has a NULL function"
+                       : "offered for " + describe_space(c.observation) + " -> " + describe_space(c.action) +
+                             ", which are not both discrete");
+      return;
+    }
+    // The same history as the reference: the failed act before begin_episode.
+    std::vector<double> o(c.observation.size, 0.0), act(c.action.size, 0.0);
+    rl_error_t err{};
+    a->act(a, o.data(), o.size(), 0, act.data(), act.size(), &err);
+    const ScriptRun rd = run_script(a, c.observation, c.action, env_seed, {}, ext);
+    const std::string diff = rd.error.empty() ? first_difference(reference, rd) : rd.error;
+    report_.expect(diff.empty(), scope_, p + "discrete_calls",
+                   diff.empty() ? "the integer act/observe chose the same " + std::to_string(rd.actions.size()) +
+                                      " actions as act/observe"
+                                : "the integer calls differ from act/observe: " + diff);
+  }
+
   // Returns true when the agent accepted this combination.
   bool check_combo(const Combo& c) {
     const std::string p = "agent[" + c.label + "].";
@@ -165,6 +198,7 @@ class AgentCheck {
                    diff.empty() ? "two instances with seed " + std::to_string(seed) + " fed the same " +
                                       std::to_string(ra.actions.size()) + " observations chose identical actions"
                                 : "two instances with the same seed differ at " + diff);
+    discrete_calls(c, p, seed, env_seed, ra);
     state(c, p, a.agent.get());
     metrics(c, p);
     return true;

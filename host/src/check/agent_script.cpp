@@ -10,8 +10,9 @@ namespace {
 
 class Script {
  public:
-  Script(const rl_agent_t* agent, const rl_space_t& obs, const rl_space_t& act, uint64_t seed)
-      : agent_(agent), obs_(obs), act_(act), rng_(seed) {}
+  Script(const rl_agent_t* agent, const rl_space_t& obs, const rl_space_t& act, uint64_t seed,
+         const rl_agent_discrete_t* discrete)
+      : agent_(agent), discrete_(discrete), obs_(obs), act_(act), rng_(seed) {}
 
   bool call(rl_status_t st, const rl_error_t& err, const std::string& what) {
     if (st == RL_STATUS_OK) return true;
@@ -22,8 +23,15 @@ class Script {
   bool act(const std::vector<double>& o, bool explore, std::vector<double>& a, const char* where) {
     a.assign(act_.size, 0.0);
     rl_error_t err{};
-    if (!call(agent_->act(agent_, o.data(), o.size(), explore, a.data(), a.size(), &err), err,
-              std::string("act (") + where + ", explore " + (explore ? "1" : "0") + ")"))
+    rl_status_t st;
+    if (discrete_ != nullptr) {
+      uint64_t action = 0;
+      st = discrete_->act(agent_, static_cast<uint64_t>(o[0]), explore, &action, &err);
+      a[0] = static_cast<double>(action);
+    } else {
+      st = agent_->act(agent_, o.data(), o.size(), explore, a.data(), a.size(), &err);
+    }
+    if (!call(st, err, std::string("act (") + where + ", explore " + (explore ? "1" : "0") + ")"))
       return false;
     if (run.outside.empty() && !space_contains(act_, a.data()))
       run.outside = std::string(where) + ": action " + values_text(a) + " for observation " +
@@ -54,7 +62,7 @@ class Script {
       tr.observation_length = next.size();
       tr.terminated = rng_.uniform() < 0.1;
       tr.truncated = !tr.terminated && t == steps - 1;
-      if (!call(agent_->observe(agent_, &tr, &err), err, std::string("observe (") + where + ")")) return false;
+      if (!call(observe(tr, err), err, std::string("observe (") + where + ")")) return false;
       ++run.steps;
       o = next;
       if (tr.terminated) {
@@ -79,7 +87,16 @@ class Script {
   ScriptRun run;
 
  private:
+  rl_status_t observe(const rl_transition_t& t, rl_error_t& err) {
+    if (discrete_ == nullptr) return agent_->observe(agent_, &t, &err);
+    const rl_discrete_transition_t d{static_cast<uint64_t>(t.action[0]), t.reward,
+                                     static_cast<uint64_t>(t.next_observation[0]), t.terminated,
+                                     t.truncated, {}};
+    return discrete_->observe(agent_, &d, &err);
+  }
+
   const rl_agent_t* agent_;
+  const rl_agent_discrete_t* discrete_;
   rl_space_t obs_, act_;
   sdk::Rng rng_;
 };
@@ -87,8 +104,9 @@ class Script {
 }  // namespace
 
 ScriptRun run_script(const rl_agent_t* agent, const rl_space_t& observation,
-                     const rl_space_t& action, uint64_t seed, const ScriptSize& size) {
-  Script s(agent, observation, action, seed);
+                     const rl_space_t& action, uint64_t seed, const ScriptSize& size,
+                     const rl_agent_discrete_t* discrete) {
+  Script s(agent, observation, action, seed, discrete);
   bool ok = s.probe(size.probe_observations);
   for (int e = 0; ok && e < size.training_episodes; ++e) ok = s.episode(true, size.max_steps, "training");
   if (ok) s.episode(false, size.eval_steps, "evaluation");

@@ -28,8 +28,10 @@ struct ScriptRun {
 };
 
 // Runs the script on `agent`; the synthetic environment draws from `seed`.
+// With `discrete`, act and observe go through RL_EXT_AGENT_DISCRETE.
 ScriptRun run_script(const rl_agent_t* agent, const rl_space_t& observation,
-                     const rl_space_t& action, uint64_t seed, const ScriptSize& size = {});
+                     const rl_space_t& action, uint64_t seed, const ScriptSize& size = {},
+                     const rl_agent_discrete_t* discrete = nullptr);
 
 // "" when both runs chose the same actions bit for bit, else the first difference.
 std::string first_difference(const ScriptRun& a, const ScriptRun& b);

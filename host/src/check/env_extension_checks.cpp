@@ -1,5 +1,5 @@
 // Checks of an environment's optional extensions: saved state, tabular
-// model, ANSI rendering. A missing extension is a SKIP.
+// model, ANSI rendering, integer steps. A missing extension is a SKIP.
 #include "env_context.hpp"
 #include "env_runner.hpp"
 
@@ -19,6 +19,7 @@ class EnvExtensionCheck : EnvContext {
     state();
     tabular_model();
     render_ansi();
+    discrete_steps();
   }
 
  private:
@@ -149,6 +150,36 @@ class EnvExtensionCheck : EnvContext {
                                                : probability_problem);
     report_.expect(next_problem.empty(), scope_, "env.model_next_states",
                    next_problem.empty() ? all + ": next states in [0, " + std::to_string(states) + ")" : next_problem);
+  }
+
+  // RL_EXT_ENV_DISCRETE must give what step gives, value for value.
+  void discrete_steps() {
+    EnvHandle a = create(), b = create();
+    if (!a || !b) return;
+    const auto* ext =
+        static_cast<const rl_env_discrete_t*>(b->get_extension(b.get(), RL_EXT_ENV_DISCRETE));
+    if (ext == nullptr) {
+      report_.skip(scope_, "env.discrete_steps", "no " RL_EXT_ENV_DISCRETE " extension");
+      return;
+    }
+    if (obs_.kind != RL_SPACE_DISCRETE || act_.kind != RL_SPACE_DISCRETE || ext->step == nullptr) {
+      report_.fail(scope_, "env.discrete_steps",
+                   ext->step == nullptr ? "the extension has a NULL function"
+                                        : "offered, but the spaces are " + describe_space(obs_) +
+                                              " -> " + describe_space(act_) + ", not both discrete");
+      return;
+    }
+    EnvRunner ra(a.get(), obs_, act_, options_.seed), rb(b.get(), obs_, act_, options_.seed);
+    rb.use_discrete(ext);
+    const int64_t n = options_.trajectory_steps;
+    if (!ra.run(n) || !rb.run(n)) {
+      report_.fail(scope_, "env.discrete_steps", ra.error().empty() ? rb.error() : ra.error());
+      return;
+    }
+    const std::string diff = first_difference(ra.events(), rb.events());
+    report_.expect(diff.empty(), scope_, "env.discrete_steps",
+                   diff.empty() ? std::to_string(n) + " seeded random steps: the integer steps gave the same states, rewards and flags as step"
+                                : "step and the integer step differ at " + diff);
   }
 
   void render_ansi() {

@@ -28,8 +28,15 @@ bool EnvRunner::step() {
   EnvEvent e{false, 0, sample(action_, rng_), std::vector<double>(observation_.size)};
   rl_step_result_t r{};
   rl_error_t err{};
-  const rl_status_t st = env_->step(env_, e.action.data(), e.action.size(), e.observation.data(),
-                                    e.observation.size(), &r, &err);
+  rl_status_t st;
+  if (discrete_ != nullptr) {
+    uint64_t state = 0;
+    st = discrete_->step(env_, static_cast<uint64_t>(e.action[0]), &state, &r, &err);
+    e.observation[0] = static_cast<double>(state);
+  } else {
+    st = env_->step(env_, e.action.data(), e.action.size(), e.observation.data(),
+                    e.observation.size(), &r, &err);
+  }
   if (st != RL_STATUS_OK) {
     error_ = "step(" + values_text(e.action) + ") after " + std::to_string(events_.size()) +
              " calls returned " + status_text(st) + ": " + message(err);

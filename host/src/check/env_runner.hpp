@@ -36,6 +36,8 @@ class EnvRunner {
   bool run_episode(int64_t budget, bool& ended);
 
   void retarget(const rl_env_t* env) { env_ = env; }  // continue on another instance
+  // Steps through RL_EXT_ENV_DISCRETE (integer action and state) from now on.
+  void use_discrete(const rl_env_discrete_t* ext) { discrete_ = ext; }
   bool episode_over() const { return need_reset_; }
   const std::vector<EnvEvent>& events() const { return events_; }
   void clear_events() { events_.clear(); }
@@ -43,6 +45,7 @@ class EnvRunner {
 
  private:
   const rl_env_t* env_;
+  const rl_env_discrete_t* discrete_ = nullptr;
   rl_space_t observation_, action_;
   sdk::Rng rng_;
   uint64_t seed_;

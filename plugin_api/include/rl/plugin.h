@@ -65,7 +65,7 @@ extern "C" {
 /* ---------------------------------------------------------------- version */
 
 #define RL_ABI_VERSION_MAJOR 1
-#define RL_ABI_VERSION_MINOR 0
+#define RL_ABI_VERSION_MINOR 1
 #define RL_ABI_VERSION_PATCH 0
 
 /* A semantic version. The host refuses a library whose major differs from
@@ -477,6 +477,45 @@ typedef struct rl_agent_metrics {
   rl_status_t (*metrics)(const rl_agent_t *agent, rl_metric_t *out, size_t capacity,
                          size_t *count, rl_error_t *err);
 } rl_agent_metrics_t;
+
+/* --- environment and agent: discrete values as integers ----------------- */
+
+/* A fast path for discrete observation and action spaces: the per-step calls
+ * with states and actions as integers, so that neither side converts them to
+ * and from double on every step (on a small tabular task that conversion is
+ * most of the cost of the boundary). The host uses it when both spaces are
+ * discrete and both the environment and the agent offer it; it starts each
+ * episode with the double-valued reset and begin_episode. The two forms share
+ * the instance's state and call order and must behave exactly alike
+ * (`rlhost check` compares them). Since ABI 1.1. */
+#define RL_EXT_ENV_DISCRETE "rl.env.discrete.v1"
+
+typedef struct rl_env_discrete {
+  /* As rl_env_t.step with the action `action` (< n of the action space);
+   * writes the next state (< n of the observation space) into `state`. */
+  rl_status_t (*step)(const rl_env_t *env, uint64_t action, uint64_t *state,
+                      rl_step_result_t *result, rl_error_t *err);
+} rl_env_discrete_t;
+
+#define RL_EXT_AGENT_DISCRETE "rl.agent.discrete.v1"
+
+typedef struct rl_discrete_transition {
+  uint64_t action;     /* the action taken */
+  double reward;
+  uint64_t next_state; /* the observation after it */
+  uint8_t terminated;  /* as in rl_transition_t */
+  uint8_t truncated;
+  uint8_t reserved[6];
+} rl_discrete_transition_t;
+
+typedef struct rl_agent_discrete {
+  /* As rl_agent_t.act for the observation `state`; writes the action. */
+  rl_status_t (*act)(const rl_agent_t *agent, uint64_t state, uint8_t explore, uint64_t *action,
+                     rl_error_t *err);
+  /* As rl_agent_t.observe. */
+  rl_status_t (*observe)(const rl_agent_t *agent, const rl_discrete_transition_t *transition,
+                         rl_error_t *err);
+} rl_agent_discrete_t;
 
 /* --- agent: tabular value function --------------------------------------- */
 

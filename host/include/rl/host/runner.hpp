@@ -61,6 +61,10 @@ struct RunOptions {
   std::string checkpoint_dir;
   bool resume = false;     // continue from checkpoint_dir's checkpoint when there is one
   int64_t halt_after = 0;  // throw Halted after writing this many checkpoints (0: never)
+  // Step with integer states and actions when both spaces are discrete and
+  // both plugins offer it (RL_EXT_ENV_DISCRETE, RL_EXT_AGENT_DISCRETE); off:
+  // always the double-valued calls (tests and benchmarks compare the two).
+  bool discrete_calls = true;
 };
 
 // Thrown by run_scenario when options.halt_after checkpoints were written

@@ -21,10 +21,13 @@
 #include <rl/sdk/serialize.hpp>
 #include <rl/sdk/space.hpp>
 
+#include <bit>
+#include <cstddef>
 #include <cstring>
 #include <memory>
 #include <span>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace rl::sdk {
@@ -44,6 +47,15 @@ struct Transition {
   std::span<const double> action;
   double reward;
   std::span<const double> next_observation;
+  bool terminated;
+  bool truncated;
+};
+
+// A transition between discrete states (RL_EXT_AGENT_DISCRETE).
+struct DiscreteTransition {
+  uint64_t action;
+  double reward;
+  uint64_t next_state;
   bool terminated;
   bool truncated;
 };
@@ -80,6 +92,26 @@ class TabularModel {
   virtual uint64_t model_actions() const = 0;
   virtual void model_outcomes(uint64_t state, uint64_t action,
                               std::vector<rl_model_outcome_t>& out) const = 0;
+};
+
+// Environment mixin: steps with integer actions and states, offered when both
+// spaces are discrete (RL_EXT_ENV_DISCRETE). Must agree with Env::step.
+class DiscreteEnv {
+ public:
+  virtual ~DiscreteEnv() = default;
+  // `action` is already checked to be < n; writes the next state.
+  virtual StepResult step_discrete(uint64_t action, uint64_t& state) = 0;
+};
+
+// Agent mixin: act and observe with integer states and actions, offered when
+// both spaces are discrete (RL_EXT_AGENT_DISCRETE). Must agree with Agent's.
+class DiscreteAgent {
+ public:
+  virtual ~DiscreteAgent() = default;
+  // `state` is already checked to be < n.
+  virtual uint64_t act_discrete(uint64_t state, bool explore) = 0;
+  // Action and next state already checked to lie in their spaces.
+  virtual void observe_discrete(const DiscreteTransition& transition) { (void)transition; }
 };
 
 // Environment mixin: text rendering (RL_EXT_ENV_RENDER_ANSI).
@@ -162,6 +194,16 @@ inline rl_status_t copy_metrics(const std::vector<Metric>& metrics, rl_metric_t*
   return RL_STATUS_OK;
 }
 
+[[noreturn, gnu::cold, gnu::noinline]] inline void throw_outside(const char* what, uint64_t value,
+                                                                uint64_t n) {
+  throw invalid_argument(std::string(what) + " " + std::to_string(value) +
+                         " lies outside discrete(" + std::to_string(n) + ")");
+}
+inline void check_index(uint64_t value, uint64_t n, const char* what) {
+  if (value >= n) [[unlikely]]
+    throw_outside(what, value, n);
+}
+
 [[noreturn, gnu::cold, gnu::noinline]] inline void throw_length(size_t got, uint64_t want,
                                                                const char* what) {
   throw invalid_argument(std::string(what) + " has " + std::to_string(got) +
@@ -208,21 +250,41 @@ struct EnvBox {
                           rl_error_t* err) {
     auto& b = of(env);
     return guard(err, [&] {
-      if (b.phase != Phase::Running) [[unlikely]]
-        fail(RL_STATUS_CALL_ORDER, b.phase == Phase::Created
-                                       ? "step before reset"
-                                       : "step after the episode ended; call reset first");
+      b.require_running();
       check_length(obs_len, b.observation_c.size, "the observation buffer");
       const std::span<const double> a(action, action_len);
       if (!b.action_space.contains(a)) [[unlikely]]
         fail(RL_STATUS_INVALID_ARGUMENT, "action outside the action space");
-      const StepResult r = b.impl->step(a, std::span<double>(obs, obs_len));
-      *result = {};
-      result->reward = r.reward;
-      result->terminated = r.terminated;
-      result->truncated = r.truncated;
-      if (r.terminated || r.truncated) b.phase = Phase::Ended;
+      b.finish_step(b.impl->step(a, std::span<double>(obs, obs_len)), result);
     });
+  }
+  // RL_EXT_ENV_DISCRETE (T derives from DiscreteEnv).
+  static rl_status_t step_discrete(const rl_env_t* env, uint64_t action, uint64_t* state,
+                                   rl_step_result_t* result, rl_error_t* err) {
+    auto& b = of(env);
+    return guard(err, [&] {
+      b.require_running();
+      check_index(action, b.action_c.n, "the action");
+      b.finish_step(b.impl->step_discrete(action, *state), result);
+    });
+  }
+  void require_running() const {
+    if (phase != Phase::Running) [[unlikely]]
+      fail(RL_STATUS_CALL_ORDER, phase == Phase::Created
+                                     ? "step before reset"
+                                     : "step after the episode ended; call reset first");
+  }
+  // Writes the result as two 8-byte stores, reward and flags: a host that
+  // reads both flags with one load is then served from one store (a load
+  // that spans several stores waits for them to reach the cache).
+  void finish_step(const StepResult& r, rl_step_result_t* result) {
+    static_assert(offsetof(rl_step_result_t, terminated) == 8 && sizeof(rl_step_result_t) == 16);
+    // terminated, truncated and the reserved bytes, put together in a register
+    const uint64_t t = r.terminated, u = r.truncated;
+    const uint64_t flags = std::endian::native == std::endian::little ? t | u << 8 : t << 56 | u << 48;
+    std::memcpy(&result->reward, &r.reward, sizeof(double));
+    std::memcpy(&result->terminated, &flags, sizeof flags);
+    if (r.terminated || r.truncated) phase = Phase::Ended;
   }
   static rl_status_t episode_metrics(const rl_env_t* env, rl_metric_t* out, size_t capacity,
                                      size_t* count, rl_error_t* err) {
@@ -304,6 +366,13 @@ struct EnvBox {
     static constexpr rl_env_render_png_t png{&render_png};
     static constexpr rl_env_state_t state{&save, &load};
     T* impl = of(env).impl.get();
+    if constexpr (std::is_base_of_v<DiscreteEnv, T>) {
+      static constexpr rl_env_discrete_t discrete{&step_discrete};
+      const EnvBox& b = of(env);
+      if (std::strcmp(id, RL_EXT_ENV_DISCRETE) == 0 && b.observation_space.is_discrete() &&
+          b.action_space.is_discrete())
+        return &discrete;
+    }
     if (std::strcmp(id, RL_EXT_ENV_TABULAR_MODEL) == 0 && dynamic_cast<TabularModel*>(impl))
       return &model;
     if (std::strcmp(id, RL_EXT_ENV_RENDER_ANSI) == 0 && dynamic_cast<AnsiRender*>(impl))
@@ -355,12 +424,19 @@ struct AgentBox {
       b.phase = Phase::InEpisode;
     });
   }
+  void require_episode() const {
+    if (phase == Phase::Idle) [[unlikely]]
+      fail(RL_STATUS_CALL_ORDER, "act outside an episode");
+  }
+  void require_acted() const {
+    if (phase != Phase::Acted || !training) [[unlikely]]
+      fail(RL_STATUS_CALL_ORDER, "observe must follow act, in a training episode, once per act");
+  }
   static rl_status_t act(const rl_agent_t* agent, const double* obs, size_t obs_len,
                          uint8_t explore, double* action, size_t action_len, rl_error_t* err) {
     auto& b = of(agent);
     return guard(err, [&] {
-      if (b.phase == Phase::Idle) [[unlikely]]
-        fail(RL_STATUS_CALL_ORDER, "act outside an episode");
+      b.require_episode();
       check_length(obs_len, b.observation_space.size(), "the observation");
       check_length(action_len, b.action_space.size(), "the action buffer");
       b.impl->act(std::span<const double>(obs, obs_len), explore != 0,
@@ -371,14 +447,36 @@ struct AgentBox {
   static rl_status_t observe(const rl_agent_t* agent, const rl_transition_t* t, rl_error_t* err) {
     auto& b = of(agent);
     return guard(err, [&] {
-      if (b.phase != Phase::Acted || !b.training) [[unlikely]]
-        fail(RL_STATUS_CALL_ORDER, "observe must follow act, in a training episode, once per act");
+      b.require_acted();
       check_length(t->action_length, b.action_space.size(), "the transition's action");
       check_length(t->observation_length, b.observation_space.size(),
                    "the transition's next observation");
       b.impl->observe({std::span<const double>(t->action, t->action_length), t->reward,
                        std::span<const double>(t->next_observation, t->observation_length),
                        t->terminated != 0, t->truncated != 0});
+      b.phase = Phase::InEpisode;
+    });
+  }
+  // RL_EXT_AGENT_DISCRETE (T derives from DiscreteAgent).
+  static rl_status_t act_discrete(const rl_agent_t* agent, uint64_t state, uint8_t explore,
+                                  uint64_t* action, rl_error_t* err) {
+    auto& b = of(agent);
+    return guard(err, [&] {
+      b.require_episode();
+      check_index(state, b.observation_space.n(), "the observation");
+      *action = b.impl->act_discrete(state, explore != 0);
+      b.phase = Phase::Acted;
+    });
+  }
+  static rl_status_t observe_discrete(const rl_agent_t* agent, const rl_discrete_transition_t* t,
+                                      rl_error_t* err) {
+    auto& b = of(agent);
+    return guard(err, [&] {
+      b.require_acted();
+      check_index(t->action, b.action_space.n(), "the transition's action");
+      check_index(t->next_state, b.observation_space.n(), "the transition's next state");
+      b.impl->observe_discrete(
+          {t->action, t->reward, t->next_state, t->terminated != 0, t->truncated != 0});
       b.phase = Phase::InEpisode;
     });
   }
@@ -448,6 +546,13 @@ struct AgentBox {
     static constexpr rl_agent_metrics_t metrics_ext{&training_metrics};
     static constexpr rl_agent_tabular_values_t values_ext{&value_states, &values, &greedy};
     T* impl = of(agent).impl.get();
+    if constexpr (std::is_base_of_v<DiscreteAgent, T>) {
+      static constexpr rl_agent_discrete_t discrete{&act_discrete, &observe_discrete};
+      const AgentBox& b = of(agent);
+      if (std::strcmp(id, RL_EXT_AGENT_DISCRETE) == 0 && b.observation_space.is_discrete() &&
+          b.action_space.is_discrete())
+        return &discrete;
+    }
     if (std::strcmp(id, RL_EXT_AGENT_STATE) == 0 && dynamic_cast<Checkpointable*>(impl))
       return &state;
     if (std::strcmp(id, RL_EXT_AGENT_METRICS) == 0 && dynamic_cast<TrainingMetrics*>(impl))

@@ -19,6 +19,7 @@
 namespace rl::tabular {
 
 class ControlAgent : public sdk::Agent,
+                     public sdk::DiscreteAgent,
                      public sdk::Checkpointable,
                      public sdk::TrainingMetrics,
                      public sdk::TabularValues {
@@ -30,11 +31,18 @@ class ControlAgent : public sdk::Agent,
 
   // Training episodes advance ε's schedule (k = training episodes begun before).
   void begin_episode(bool training) override;
+  // The double-valued calls are the discrete ones with the state converted;
+  // each algorithm writes act_discrete (if not the base's) and observe_discrete.
+  void act(std::span<const double> observation, bool explore, std::span<double> action) final {
+    action[0] = static_cast<double>(act_discrete(state_of(observation), explore));
+  }
+  void observe(const sdk::Transition& t) final {
+    // The action is the one act chose (a_), which the host reports back.
+    observe_discrete({a_, t.reward, state_of(t.next_observation), t.terminated, t.truncated});
+  }
   // ε-greedy when exploring, greedy otherwise (ties: lowest index).
-  // Inline: it runs once per step.
-  void act(std::span<const double> observation, bool explore, std::span<double> action) override {
-    const uint64_t s = state_of(observation);
-    remember(s, choose(s, explore), action);
+  uint64_t act_discrete(uint64_t s, bool explore) override {
+    return remember(s, choose(s, explore));
   }
   void end_episode(rl_episode_end_t reason) override;
 
@@ -57,11 +65,11 @@ class ControlAgent : public sdk::Agent,
   uint64_t choose(uint64_t s, bool explore) {
     return explore ? epsilon_greedy(q_, s, epsilon_, rng_) : q_.greedy(s);
   }
-  // Remembers S_t, A_t for the transition that `observe` will report.
-  void remember(uint64_t s, uint64_t a, std::span<double> action) {
+  // Remembers S_t, A_t for the transition that `observe` will report; returns A_t.
+  uint64_t remember(uint64_t s, uint64_t a) {
     s_ = s;
     a_ = a;
-    action[0] = static_cast<double>(a);
+    return a;
   }
   bool training() const { return training_; }
   void record_error(double error) {
