@@ -1,9 +1,16 @@
-// Q-learning on FrozenLake 8x8, two ways, same algorithm and budget:
-//   plugins     — the host's runner calling the gridworld and q_learning
-//                 plugins through the C ABI (what `rlhost run` does);
-//   monolithic  — one C++ loop over the same dynamics table, everything
-//                 inlined, no plugin boundary.
-// Reported: environment steps per second of training; the ratio is
+// Q-learning on FrozenLake 8x8, same algorithm and budget, four ways:
+//   plugins             — the host's runner calling the gridworld and
+//                         q_learning plugins through the C ABI (what `rlhost
+//                         run` does), states and actions as integers
+//                         (RL_EXT_ENV_DISCRETE, RL_EXT_AGENT_DISCRETE);
+//   plugins_doubles     — the same through the double-valued calls;
+//   monolithic          — one C++ loop over the same dynamics table,
+//                         everything inlined, no plugin boundary;
+//   monolithic_doubles  — that loop with the state, the action and the next
+//                         state passed through memory as doubles, as the
+//                         double-valued calls pass them: what the value
+//                         representation alone costs.
+// Reported: environment steps per second of training; the target ratio is
 // plugins / monolithic.
 #include <gridworld_env.hpp>
 
@@ -25,18 +32,28 @@ namespace {
 const std::string kScenario =
     std::string(RL_SOURCE_DIR) + "/bench/scenarios/frozenlake8x8-q-learning.toml";
 
-void BM_QLearningPlugins(benchmark::State& state) {
+void BM_QLearningPlugins(benchmark::State& state, bool discrete_calls) {
   const rl::host::Scenario s = rl::host::load_scenario(kScenario);
   rl::host::Registry registry({RL_PLUGIN_DIR});
+  rl::host::RunOptions options;
+  options.discrete_calls = discrete_calls;
   for (auto _ : state) {
-    const rl::host::RunResult r = rl::host::run_scenario(s, registry, {});
+    const rl::host::RunResult r = rl::host::run_scenario(s, registry, options);
     state.SetIterationTime(r.train.wall_seconds);
     state.counters["steps"] = static_cast<double>(r.train.steps);
     state.counters["steps_per_second"] = static_cast<double>(r.train.steps) / r.train.wall_seconds;
   }
 }
 
-void BM_QLearningMonolithic(benchmark::State& state) {
+// Passes `value` through memory as a double and back, as the double-valued
+// ABI calls do (the compiler may not see through it).
+uint32_t through_double(uint32_t value) {
+  double d = value;
+  asm volatile("" : "+m"(d));
+  return static_cast<uint32_t>(d);
+}
+
+void BM_QLearningMonolithic(benchmark::State& state, bool doubles) {
   const rl::host::Scenario s = rl::host::load_scenario(kScenario);
   // The same FrozenLake 8x8 dynamics table the plugin uses.
   rl_string_t preset{"frozenlake8x8", 13};
@@ -67,14 +84,16 @@ void BM_QLearningMonolithic(benchmark::State& state) {
       env_rng.reseed(rl::host::derive(s.seed, "train", static_cast<uint64_t>(k)));
       uint32_t st = start;
       for (int64_t t = 0; t < max_steps; ++t) {
-        const uint32_t a = agent_rng.uniform() < epsilon
-                               ? static_cast<uint32_t>(agent_rng.below(A))
-                               : greedy(st);
+        if (doubles) st = through_double(st);
+        uint32_t a = agent_rng.uniform() < epsilon ? static_cast<uint32_t>(agent_rng.below(A))
+                                                   : greedy(st);
+        if (doubles) a = through_double(a);
         const auto& o = dynamics.sample(st, a, env_rng.uniform());
+        const uint32_t next = doubles ? through_double(o.next) : o.next;
         ++steps;
-        const double target = o.reward + (o.terminal ? 0.0 : gamma * q[o.next * A + greedy(o.next)]);
+        const double target = o.reward + (o.terminal ? 0.0 : gamma * q[next * A + greedy(next)]);
         q[st * A + a] += alpha * (target - q[st * A + a]);
-        st = o.next;
+        st = next;
         if (o.terminal) break;
       }
     }
@@ -89,7 +108,16 @@ void BM_QLearningMonolithic(benchmark::State& state) {
 
 }  // namespace
 
-BENCHMARK(BM_QLearningPlugins)->UseManualTime()->Iterations(1)->Repetitions(7)->ReportAggregatesOnly(true)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_QLearningMonolithic)->UseManualTime()->Iterations(1)->Repetitions(7)->ReportAggregatesOnly(true)->Unit(benchmark::kMillisecond);
+#define RL_QLEARNING_BENCH(name, function, flag)                                            \
+  BENCHMARK_CAPTURE(function, name, flag)                                                  \
+      ->UseManualTime()                                                                    \
+      ->Iterations(1)                                                                      \
+      ->Repetitions(7)                                                                     \
+      ->ReportAggregatesOnly(true)                                                         \
+      ->Unit(benchmark::kMillisecond)
+RL_QLEARNING_BENCH(plugins, BM_QLearningPlugins, true);
+RL_QLEARNING_BENCH(plugins_doubles, BM_QLearningPlugins, false);
+RL_QLEARNING_BENCH(monolithic, BM_QLearningMonolithic, false);
+RL_QLEARNING_BENCH(monolithic_doubles, BM_QLearningMonolithic, true);
 
 BENCHMARK_MAIN();
