@@ -20,7 +20,9 @@ function(rl_add_test name)
   if(ARG_DEPENDS)
     add_dependencies(${name} ${ARG_DEPENDS})
   endif()
-  catch_discover_tests(${name} WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+  # --warn NoTests: a name the discovery mangles (a ";" cuts it) then fails
+  # instead of passing with no test run.
+  catch_discover_tests(${name} WORKING_DIRECTORY ${CMAKE_BINARY_DIR} EXTRA_ARGS --warn NoTests)
 endfunction()
 
 # rl_add_test_plugin(NAME SOURCES ...): a plugin built only for the tests,

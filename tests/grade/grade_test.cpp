@@ -271,7 +271,7 @@ TEST_CASE("grade: --check-determinism flags a nondeterministic submission") {
   CHECK(read(out + "/summary.md").find("nondeterministic") != std::string::npos);
 }
 
-TEST_CASE("run --isolate: the same results as in process; a breach names its verdict") {
+TEST_CASE("run --isolate: the same results as in process, a breach names its verdict") {
   const std::string out = work_dir("run_isolate");
   const std::string scenario = kScenarios + "/lecture3x3-q.toml";
   const std::string good = kSubs + "/libsub_good.so";

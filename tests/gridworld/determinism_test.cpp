@@ -33,7 +33,7 @@ std::vector<Step> episode(GridWorld& env, uint64_t env_seed, uint64_t policy_see
 
 }  // namespace
 
-TEST_CASE("determinism: same seed, same trajectory; another seed, another one") {
+TEST_CASE("determinism: same seed, same trajectory, another seed, another one") {
   Config c = preset("frozenlake8x8");
   c.trap = TrapMode::Penalty;  // long episodes, so the comparison means something
   c.target_terminal = false;

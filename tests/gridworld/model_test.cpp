@@ -49,7 +49,7 @@ TEST_CASE("model: terminal states and walls are terminal self-loops with reward 
   }
 }
 
-TEST_CASE("model: a restart trap leads to S, not terminal; an absorbing G loops paying its reward") {
+TEST_CASE("model: a restart trap leads to S, not terminal, an absorbing G loops paying its reward") {
   const GridWorld restart(custom({"SX", ".G"}, 0.0, TrapMode::Restart, false, 4));
   const auto into = model(restart, 0, Right);
   REQUIRE(into.size() == 1);

@@ -131,7 +131,7 @@ TEST_CASE("preset cliffwalking: 4x12, the optimal path returns -13") {
   CHECK(total == -13.0);
 }
 
-TEST_CASE("preset cliffwalking: the cliff pays -100 and restarts; a bump pays -1") {
+TEST_CASE("preset cliffwalking: the cliff pays -100 and restarts, a bump pays -1") {
   GridWorld env(preset("cliffwalking"));
   env.reset(1);
   const Outcome& bump = env.step(Left);

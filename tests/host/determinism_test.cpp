@@ -35,7 +35,7 @@ episodes = 50
 
 }  // namespace
 
-TEST_CASE("same scenario and seed give identical results; another seed differs") {
+TEST_CASE("same scenario and seed give identical results, another seed differs") {
   const auto dir = temp_dir("determinism");
   write_text(dir + "/s.toml", kSlippery);
   for (const char* run : {"a", "b"}) {

@@ -37,7 +37,7 @@ size_t shared(const FeatureVector& a, const FeatureVector& b) {
 
 }  // namespace
 
-TEST_CASE("normaliser: maps the box to [0,1], clips outside, refuses unbounded boxes") {
+TEST_CASE("normaliser: maps the box to 0..1, clips outside, refuses unbounded boxes") {
   const BoxNormalizer n({-1.0, 0.0}, {1.0, 10.0});
   double u[2];
   const double s[] = {0.0, 2.5};

@@ -165,7 +165,7 @@ TEST_CASE("SARSA with the dense bases (Fourier, RBF) learns on Mountain Car too"
   REQUIRE(reached >= 50);
 }
 
-TEST_CASE("linear_td: same seed, same weights; another seed, other weights") {
+TEST_CASE("linear_td: same seed, same weights, another seed, other weights") {
   Config c = sutton_barto_sarsa();
   c.epsilon.epsilon = 0.1;
   LinearTdAgent a(c, kObs, kAct, 9), b(c, kObs, kAct, 9), other(c, kObs, kAct, 10);

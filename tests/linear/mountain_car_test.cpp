@@ -84,7 +84,7 @@ TEST_CASE("mountain car: reward -1 per step, truncation after 200 steps, spaces"
   REQUIRE(m[0].value == 0.0);
 }
 
-TEST_CASE("mountain car: the energy-pumping policy reaches the goal; termination and success") {
+TEST_CASE("mountain car: the energy-pumping policy reaches the goal, termination and success") {
   // Push in the direction of motion (a classic hand-made solution).
   MountainCar env;
   double obs[2];

@@ -5,7 +5,7 @@
 using rl::sdk::Rng;
 using rl::sdk::Space;
 
-TEST_CASE("Rng: same seed, same draws; different seed, different draws") {
+TEST_CASE("Rng: same seed, same draws, different seed, different draws") {
   Rng a(42), b(42), c(43);
   for (int i = 0; i < 100; ++i) {
     const auto x = a.next_u64();
@@ -16,7 +16,7 @@ TEST_CASE("Rng: same seed, same draws; different seed, different draws") {
   REQUIRE(d.next_u64() != e.next_u64());
 }
 
-TEST_CASE("Rng: uniform in [0,1), below(n) in range and roughly uniform, normal moments") {
+TEST_CASE("Rng: uniform in 0 <= u < 1, below(n) in range and roughly uniform, normal moments") {
   Rng r(7);
   int counts[5] = {0, 0, 0, 0, 0};
   double sum = 0, sum2 = 0;

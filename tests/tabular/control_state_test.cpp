@@ -54,7 +54,7 @@ std::vector<double> train(ControlAgent& a, uint64_t episodes, uint64_t first_see
 
 }  // namespace
 
-TEST_CASE("tabular: same seed, same learning; another seed, another run") {
+TEST_CASE("tabular: same seed, same learning, another seed, another run") {
   for (const char* id : kIds) {
     INFO(id);
     auto a = agent(id, 42), b = agent(id, 42), c = agent(id, 43);

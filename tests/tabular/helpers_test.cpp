@@ -37,7 +37,7 @@ TEST_CASE("tabular: epsilon schedules follow their formulas in k and stop at eps
                                                           Catch::Contains("linear"));
 }
 
-TEST_CASE("tabular: inverse_count step size is 1/N(s,a) per pair; constant stays alpha") {
+TEST_CASE("tabular: inverse_count step size is 1/N(s,a) per pair, constant stays alpha") {
   StepSize inverse(StepSizeKind::InverseCount, 0.7, 4);
   CHECK(inverse.next(2) == 1.0);
   CHECK(inverse.next(2) == 0.5);
