@@ -56,7 +56,7 @@ std::string line_starting(const std::string& output, const std::string& prefix) 
 std::set<std::string> failures(const std::string& output) {
   std::set<std::string> out;
   for (const auto& l : lines(output))
-    if (l.rfind("FAIL ", 0) == 0) out.insert(l.substr(5, l.find(':') - 5));
+    if (l.rfind("FAIL ", 0) == 0) out.insert(l.substr(5, l.find(": ") - 5));
   return out;
 }
 
@@ -117,7 +117,7 @@ TEST_CASE("check: gridworld passes every environment check, extensions included"
   CHECK(r.output.find("SKIP") == std::string::npos);
 }
 
-TEST_CASE("check: an agent is tried on every standard space pair; refusals are skips", "[check]") {
+TEST_CASE("check: an agent is tried on every standard space pair, refusals are skips", "[check]") {
   const Outcome r = rlhost("check " + plugin("c_random"));
   INFO(r.output);
   CHECK(r.exit_status == 0);
@@ -159,7 +159,8 @@ TEST_CASE("check: each flawed plugin fails exactly the checks that catch its fla
        {"[shifting_metrics] env.metrics_fixed_names", "[shifting_metrics] env.metrics_success"}},
       {"env_lossy_state", {"[env_lossy_state] env.state_resume"}},
       {"discrete_mismatch",
-       {"[discrete_env] env.discrete_steps", "[discrete_agent] agent[d6/d3].discrete_calls"}},
+       {"[discrete_env] env.discrete_steps", "[discrete_agent] agent[d6/d3].discrete_calls",
+        "[discrete_agent] agent[env:discrete_env].discrete_calls"}},
       {"save_counter",
        {"[save_counter] agent[d6/d3].state_round_trip",
         "[save_counter] agent[b3/d3].state_round_trip"}},
