@@ -8,20 +8,4 @@ ExpectedSarsa::ExpectedSarsa(const sdk::Params& params, const sdk::Space& observ
                    tabular::ControlParams::read("expected_sarsa", params, host), observation,
                    action, seed) {}
 
-// "Q(S, A) ← Q(S, A) + α [R + γ Σ_a π(a|S') Q(S', a) − Q(S, A)]"   (S&B eq. 6.9),
-// π the ε-greedy policy being followed.
-void ExpectedSarsa::observe_discrete(const sdk::DiscreteTransition& transition) {
-  const uint64_t s = s_, a = a_;
-  const double r = transition.reward;
-  // The expectation at a terminal state is 0; a truncated episode bootstraps.
-  const double expected_q_next =
-      transition.terminated
-          ? 0.0
-          : tabular::epsilon_greedy_expectation(q_, transition.next_state,
-                                                epsilon_);
-  const double td_error = r + gamma_ * expected_q_next - q_(s, a);
-  q_(s, a) += alpha_.next(s * q_.actions() + a) * td_error;
-  record_error(td_error);
-}
-
 }  // namespace rl::td
