@@ -2,6 +2,9 @@
 # determinism. Test-only plugins go to build/test_plugins/.
 rl_add_test_plugin(rl_test_abi_mismatch SOURCES plugins/abi_mismatch.c)
 rl_add_test_plugin(rl_test_bad_action SOURCES plugins/bad_action.cpp)
+rl_add_test_plugin(rl_test_bad_discrete_action SOURCES plugins/bad_action.cpp)
+target_compile_definitions(rl_test_bad_discrete_action PRIVATE BAD_ACTION_DISCRETE)
+rl_add_test_plugin(rl_test_bad_state SOURCES plugins/bad_state.cpp)
 # A library that is not an rlhost plugin: it exports no entry symbol.
 add_library(rl_test_no_entry MODULE plugins/no_entry.c)
 set_target_properties(rl_test_no_entry PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/test_plugins)
@@ -9,4 +12,5 @@ set_target_properties(rl_test_no_entry PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMA
 rl_add_test(test_host
   SOURCES host_errors_test.cpp host_unit_test.cpp determinism_test.cpp run_helpers.cpp
   LIBRARIES rl::host
-  DEPENDS rlhost rl_test_abi_mismatch rl_test_bad_action rl_test_no_entry rl_gridworld rl_baselines rl_c_random)
+  DEPENDS rlhost rl_test_abi_mismatch rl_test_bad_action rl_test_bad_discrete_action
+          rl_test_bad_state rl_test_no_entry rl_td rl_gridworld rl_baselines rl_c_random)

@@ -149,6 +149,30 @@ TEST_CASE("an agent returning an action outside its space fails the run with exi
   REQUIRE_FALSE(std::filesystem::exists(dir + "/out/summary.json"));
 }
 
+TEST_CASE("the integer calls check actions and states as the double-valued ones do") {
+  // The agent offers RL_EXT_AGENT_DISCRETE, so its bad action comes as an integer.
+  const auto dir = temp_dir("errors_bad_discrete");
+  auto r = rlhost("run " + scenario(dir, "s", kGood) + " --out " + dir + "/out --agent " +
+                  kTestPlugins + "/librl_test_bad_discrete_action.so");
+  INFO(r.output);
+  CHECK(r.exit_status == 3);
+  CHECK_THAT(r.output, Catch::Contains("returned the action 5, outside the action space discrete(5)"));
+  CHECK_THAT(r.output, Catch::Contains("step 3"));
+  // An environment whose integer step reports a state outside its space.
+  const std::string bad_env = replace(replace(kGood, "plugin = \"gridworld\"",
+                                              "plugin = \"" + kTestPlugins +
+                                                  "/librl_test_bad_state.so\""),
+                                      "preset = \"lecture3x3\"", "");
+  r = rlhost("run " + scenario(dir, "e", replace(bad_env, "plugin = \"random\"",
+                                                 "plugin = \"q_learning\"")) +
+             " --out " + dir + "/out2");
+  INFO(r.output);
+  CHECK(r.exit_status == 3);
+  CHECK_THAT(r.output, Catch::Contains("environment 'bad_state': step returned the observation 4, "
+                                       "outside the observation space discrete(4)"));
+  CHECK_FALSE(std::filesystem::exists(dir + "/out2/summary.json"));
+}
+
 TEST_CASE("a plugin's create error is reported with its message") {
   const auto dir = temp_dir("errors_create");
   const auto r = rlhost("run " + scenario(dir, "s", replace(kGood, "plugin = \"random\"",

@@ -1,19 +1,29 @@
 // An agent that returns an action outside its space after a few steps.
+// Built twice: with BAD_ACTION_DISCRETE it offers the integer calls
+// (RL_EXT_AGENT_DISCRETE) too, and the bad action comes through those.
 #include <rl/sdk.hpp>
 
 namespace {
 
-class BadAction : public rl::sdk::Agent {
+class BadAction : public rl::sdk::Agent
+#ifdef BAD_ACTION_DISCRETE
+    ,
+                  public rl::sdk::DiscreteAgent
+#endif
+{
  public:
   BadAction(const rl::sdk::Params& p, const rl::sdk::Space&, const rl::sdk::Space& action,
             const rl::sdk::Host&, uint64_t)
-      : n_(static_cast<double>(action.n())), after_(p.integer("after")) {}
+      : n_(action.n()), after_(p.integer("after")) {}
   void act(std::span<const double>, bool, std::span<double> action) override {
-    action[0] = steps_++ < after_ ? 0.0 : n_;  // n is one past the last action
+    action[0] = static_cast<double>(next_action());
   }
+  uint64_t act_discrete(uint64_t, bool) { return next_action(); }
 
  private:
-  double n_;
+  uint64_t next_action() { return steps_++ < after_ ? 0 : n_; }  // n is one past the last action
+
+  uint64_t n_;
   int64_t after_;
   int64_t steps_ = 0;
 };
