@@ -487,7 +487,8 @@ typedef struct rl_agent_metrics {
  * discrete and both the environment and the agent offer it; it starts each
  * episode with the double-valued reset and begin_episode. The two forms share
  * the instance's state and call order and must behave exactly alike
- * (`rlhost check` compares them). Since ABI 1.1. */
+ * (`rlhost check` compares them). An instance offers these extensions only
+ * when both of its spaces are discrete. Since ABI 1.1. */
 #define RL_EXT_ENV_DISCRETE "rl.env.discrete.v1"
 
 typedef struct rl_env_discrete {
