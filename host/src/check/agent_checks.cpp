@@ -100,6 +100,13 @@ class AgentCheck {
     return out;
   }
 
+  // An act before begin_episode (a call-order error for a conforming agent).
+  static rl_status_t act_before_begin(const rl_agent_t* a, const Combo& c) {
+    std::vector<double> o(c.observation.size, 0.0), act(c.action.size, 0.0);
+    rl_error_t err{};
+    return a->act(a, o.data(), o.size(), 0, act.data(), act.size(), &err);
+  }
+
   // RL_EXT_AGENT_DISCRETE must choose what act chooses, call for call.
   void discrete_calls(const Combo& c, const std::string& p, uint64_t seed, uint64_t env_seed,
                       const ScriptRun& reference) {
@@ -121,10 +128,7 @@ class AgentCheck {
                              ", which are not both discrete");
       return;
     }
-    // The same history as the reference: the failed act before begin_episode.
-    std::vector<double> o(c.observation.size, 0.0), act(c.action.size, 0.0);
-    rl_error_t err{};
-    a->act(a, o.data(), o.size(), 0, act.data(), act.size(), &err);
+    act_before_begin(a, c);  // the same history as the reference
     const ScriptRun rd = run_script(a, c.observation, c.action, env_seed, {}, ext);
     const std::string diff = rd.error.empty() ? first_difference(reference, rd) : rd.error;
     report_.expect(diff.empty(), scope_, p + "discrete_calls",
@@ -164,9 +168,7 @@ class AgentCheck {
 
     // Call order: act before begin_episode.
     {
-      std::vector<double> o(c.observation.size, 0.0), act(c.action.size, 0.0);
-      rl_error_t err{};
-      const rl_status_t st = a.agent->act(a.agent.get(), o.data(), o.size(), 0, act.data(), act.size(), &err);
+      const rl_status_t st = act_before_begin(a.agent.get(), c);
       report_.expect(st == RL_STATUS_CALL_ORDER, scope_, p + "act_before_begin",
                      "act before begin_episode returned " + status_text(st) +
                          (st == RL_STATUS_CALL_ORDER ? "" : ", expected call order (2)"));
@@ -178,11 +180,7 @@ class AgentCheck {
       return true;
     }
     // Put the second through the same failed call so both see the same history.
-    {
-      std::vector<double> o(c.observation.size, 0.0), act(c.action.size, 0.0);
-      rl_error_t err{};
-      b.agent->act(b.agent.get(), o.data(), o.size(), 0, act.data(), act.size(), &err);
-    }
+    act_before_begin(b.agent.get(), c);
     const uint64_t env_seed = derive(options_.seed, "synthetic", 0);
     const ScriptRun ra = run_script(a.agent.get(), c.observation, c.action, env_seed);
     const ScriptRun rb = run_script(b.agent.get(), c.observation, c.action, env_seed);
