@@ -32,6 +32,13 @@ function(rl_add_test_plugin name)
   set_target_properties(${name} PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/test_plugins)
 endfunction()
 
+# tests/support: what the tests share, built on the host library
+# (#include <support/...>).
+add_library(rl_test_support INTERFACE)
+add_library(rl::test_support ALIAS rl_test_support)
+target_include_directories(rl_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(rl_test_support INTERFACE rl::host)
+
 file(GLOB rl_test_dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
 list(SORT rl_test_dirs)
 rl_filter_dirs(rl_test_dirs)

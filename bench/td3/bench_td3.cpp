@@ -18,7 +18,7 @@ void BM_Td3PendulumRun(benchmark::State& state) {
   const int64_t steps = 20000;
   for (auto _ : state) {
     rl::pendulum::Pendulum env;
-    rl::td3::Config config;  // hidden [64, 64], batch 100
+    rl::td3::Config config = rl::td3::Config::schema.defaults();  // hidden [64, 64], batch 100
     rl::td3::Td3 agent(config, env.observation_space(), env.action_space(), 1);
     std::vector<double> obs(3), next(3), action(1);
     int64_t done = 0;
@@ -44,7 +44,7 @@ BENCHMARK(BM_Td3PendulumRun)->Unit(benchmark::kSecond)->Iterations(1);
 // Updates alone, from a buffer filled with 5,000 random Pendulum transitions.
 void BM_Td3Update(benchmark::State& state) {
   rl::pendulum::Pendulum env;
-  rl::td3::Config config;
+  rl::td3::Config config = rl::td3::Config::schema.defaults();
   config.hidden = {static_cast<int>(state.range(0)), static_cast<int>(state.range(0))};
   config.batch_size = state.range(1);
   config.warmup_steps = 1 << 30;  // observe() only fills the buffer

@@ -28,7 +28,7 @@ const sdk::Space& require_box(const sdk::Space& space, const char* what) {
 
 Td3::Td3(const sdk::Params& params, const sdk::Space& observation, const sdk::Space& action,
          const sdk::Host&, uint64_t seed)
-    : Td3(Config::from_params(params), observation, action, seed) {}
+    : Td3(Config::schema.read(params, "td3"), observation, action, seed) {}
 
 Td3::Td3(const Config& config, const sdk::Space& observation, const sdk::Space& action,
          uint64_t seed)

@@ -13,7 +13,7 @@
 #include <cstdio>
 
 TEST_CASE("td3 learns Pendulum-v1 in 20,000 steps for at least 4 of 5 seeds", "[learning]") {
-  rl::td3::Config config;
+  rl::td3::Config config = rl::td3::Config::schema.defaults();
   config.hidden = {64, 64};
   config.batch_size = 100;
   int reached = 0;

@@ -1,15 +1,13 @@
 // TD3: parameter errors, determinism, checkpoints, and bootstrapping at
 // terminated versus truncated episode ends.
-#include "loop.hpp"
-
-#include <pendulum.hpp>
-#include <td3.hpp>
-
 #include <catch2/catch.hpp>
-
 #include <cstring>
+#include <pendulum.hpp>
 #include <string>
+#include <td3.hpp>
 #include <vector>
+
+#include "loop.hpp"
 
 using rl::td3::Config;
 using rl::td3::Td3;
@@ -17,7 +15,7 @@ using rl::td3::Td3;
 namespace {
 
 Config small_config() {
-  Config c;
+  Config c = Config::schema.defaults();
   c.hidden = {16, 16};
   c.batch_size = 32;
   c.warmup_steps = 200;
@@ -32,7 +30,8 @@ struct Bytes {
 std::string save(const Td3& agent) {
   std::string bytes;
   const rl_ostream_t out{&bytes, [](const rl_ostream_t* s, const void* p, uint64_t n) -> int64_t {
-                           static_cast<std::string*>(s->ctx)->append(static_cast<const char*>(p), n);
+                           static_cast<std::string*>(s->ctx)->append(static_cast<const char*>(p),
+                                                                     n);
                            return static_cast<int64_t>(n);
                          }};
   rl::sdk::ByteWriter w(&out);
@@ -74,16 +73,17 @@ class OneStep : public rl::sdk::Env {
 
 TEST_CASE("td3: refuses what it cannot handle, naming the parameter") {
   const auto obs = rl::sdk::Space::box(3, -1, 1);
-  CHECK_THROWS_WITH(Td3(Config{}, obs, rl::sdk::Space::discrete(3), 1),
+  CHECK_THROWS_WITH(Td3(Config::schema.defaults(), obs, rl::sdk::Space::discrete(3), 1),
                     Catch::Contains("action space is discrete"));
-  CHECK_THROWS_WITH(Td3(Config{}, obs, rl::sdk::Space::box(1, -INFINITY, INFINITY), 1),
-                    Catch::Contains("bounded"));
-  Config c;
+  CHECK_THROWS_WITH(
+      Td3(Config::schema.defaults(), obs, rl::sdk::Space::box(1, -INFINITY, INFINITY), 1),
+      Catch::Contains("bounded"));
+  Config c = Config::schema.defaults();
   c.batch_size = 500;
   c.buffer_size = 100;
-  CHECK_THROWS_WITH(Td3(c, obs, obs, 1), Catch::Contains("'batch_size' = 500") &&
-                                              Catch::Contains("buffer_size (100)"));
-  Config h;
+  CHECK_THROWS_WITH(Td3(c, obs, obs, 1),
+                    Catch::Contains("'batch_size' = 500") && Catch::Contains("buffer_size (100)"));
+  Config h = Config::schema.defaults();
   h.hidden = {};
   CHECK_THROWS_WITH(Td3(h, obs, obs, 1), Catch::Contains("'hidden'"));
 }

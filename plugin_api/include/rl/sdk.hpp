@@ -7,5 +7,6 @@
 #include <rl/sdk/params.hpp>
 #include <rl/sdk/plugin.hpp>
 #include <rl/sdk/random.hpp>
+#include <rl/sdk/schema.hpp>
 #include <rl/sdk/serialize.hpp>
 #include <rl/sdk/space.hpp>

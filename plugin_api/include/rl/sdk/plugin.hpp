@@ -18,6 +18,7 @@
 #include <rl/sdk/host.hpp>
 #include <rl/sdk/params.hpp>
 #include <rl/sdk/random.hpp>
+#include <rl/sdk/schema.hpp>
 #include <rl/sdk/serialize.hpp>
 #include <rl/sdk/space.hpp>
 
@@ -165,6 +166,22 @@ constexpr rl_plugin_descriptor_t agent_descriptor(const char* id, const char* na
                                                   const char* version, const char* description,
                                                   const rl_param_spec_t (&params)[N]) {
   return {RL_ABI_VERSION_INIT, id, name, version, RL_PLUGIN_AGENT, description, params, N};
+}
+
+// A descriptor whose parameters are a schema's rows (rl/sdk/schema.hpp):
+//   const auto kTd3 = rl::sdk::agent_descriptor<Config::schema>("td3", ...);
+// Not constexpr: the default literals are formatted when the library loads.
+template <const auto& Schema>
+rl_plugin_descriptor_t env_descriptor(const char* id, const char* name, const char* version,
+                                      const char* description) {
+  return {RL_ABI_VERSION_INIT, id,          name, version, RL_PLUGIN_ENVIRONMENT,
+          description,         spec_table<Schema>(),    Schema.size};
+}
+template <const auto& Schema>
+rl_plugin_descriptor_t agent_descriptor(const char* id, const char* name, const char* version,
+                                        const char* description) {
+  return {RL_ABI_VERSION_INIT, id,          name, version, RL_PLUGIN_AGENT,
+          description,         spec_table<Schema>(),    Schema.size};
 }
 
 constexpr rl_plugin_descriptor_t agent_descriptor(const char* id, const char* name,
