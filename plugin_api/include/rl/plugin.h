@@ -20,9 +20,11 @@
  * Rules (“Rust-style”):
  *   - Ownership is explicit. Whoever creates destroys: `create_*` is paired
  *     with the instance's `destroy`. Memory is freed by whoever allocated it.
- *   - Errors are values. Every fallible call returns `rl_status_t` and takes
- *     an `rl_error_t *` (host-owned) into which a plugin writes a
- *     NUL-terminated, human-readable message on failure. `err` is never NULL.
+ *   - Errors are values. Every fallible call returns `rl_status_t` (a 32-bit
+ *     integer) and takes an `rl_error_t *` (host-owned, never NULL) into which
+ *     a plugin writes a NUL-terminated, human-readable UTF-8 message on
+ *     failure. A status value that a host or plugin does not know is treated
+ *     as RL_STATUS_INTERNAL.
  *   - Nothing unwinds across this boundary: no C++ exception, no longjmp, no
  *     exit()/abort() in a plugin on bad input. Report an error status.
  *   - Borrowed data is `(pointer, length)`, valid only for the duration of the
@@ -30,6 +32,21 @@
  *   - No global state and no global random generator: every random draw
  *     comes from a generator seeded through this API (`reset(seed)` for
  *     environments, the `seed` argument of `create_agent` for agents).
+ *   - Pointers are never NULL unless their comment says "may be NULL": every
+ *     function pointer of the entry, the factory, an instance (`rl_env_t`,
+ *     `rl_agent_t`), an extension struct and `rl_host_t` is set. A host
+ *     refuses a library or instance with a NULL member and treats an
+ *     extension with a NULL member as absent.
+ *   - Flags carried as `uint8_t` (terminated, truncated, terminal, training,
+ *     explore) are exactly 0 or 1; any other value is an error of the side
+ *     that wrote it.
+ *   - `reserved` fields are written as zero and ignored when read.
+ *   - Strings are UTF-8. Ids, names and messages are NUL-terminated; a
+ *     message truncated to fit its buffer is cut on a character boundary, so
+ *     that it stays valid UTF-8.
+ *   - Numbers are finite: observations, rewards, model probabilities and
+ *     rewards, values and metrics are never NaN or infinite (box bounds may
+ *     be ±infinity). An action is inside the action space (rl_space_contains).
  *
  * Threads and call order:
  *   - Calls on one instance never overlap; the host serialises them. Distinct
@@ -45,6 +62,16 @@
  *     RL_STATUS_CALL_ORDER.
  *   - Extension functions may be called between episodes (state, values) or
  *     at any time (metrics, render) unless their documentation says otherwise.
+ *   - The tags [when] before a function say when it may be called.
+ *   - A plugin calls the host's functions (`rl_host_t` and its extensions)
+ *     only while the host is inside one of its calls, on that call's thread,
+ *     from `create_*` (an agent may read the environment's model there) until
+ *     `destroy`. The host's functions never call back into the plugin.
+ *   - Buffers that a call fills and whose size the caller cannot know (the
+ *     metrics, a model's outcomes) follow one protocol: with `capacity` 0,
+ *     `out` may be NULL; if `capacity` is too small the callee writes
+ *     nothing, sets `*count` to the number needed and returns
+ *     RL_STATUS_BUFFER_TOO_SMALL; on success `*count` is the number written.
  *
  * Values:
  *   - Observations and actions are flat arrays of `double` whose length is
@@ -80,7 +107,7 @@ typedef struct rl_version {
 #define RL_ABI_VERSION_INIT \
   { RL_ABI_VERSION_MAJOR, RL_ABI_VERSION_MINOR, RL_ABI_VERSION_PATCH }
 
-/* Symbols a plugin exports: this one name, nothing else. */
+/* Symbols a plugin exports: this one name, nothing else (declared below). */
 #define RL_PLUGIN_ENTRY_SYMBOL "rl_plugin_entry"
 
 #if defined(_WIN32)
@@ -91,7 +118,11 @@ typedef struct rl_version {
 
 /* ----------------------------------------------------------------- errors */
 
-typedef enum rl_status {
+/* Statuses cross as 32-bit integers, never as a C enum type (whose width the
+ * compiler chooses). Further values may be added in a minor version: a value
+ * a side does not know means RL_STATUS_INTERNAL. */
+typedef int32_t rl_status_t;
+enum {
   RL_STATUS_OK = 0,
   RL_STATUS_INVALID_ARGUMENT = 1, /* a parameter, buffer length or value is wrong */
   RL_STATUS_CALL_ORDER = 2,       /* the call is not allowed in this state */
@@ -99,33 +130,38 @@ typedef enum rl_status {
   RL_STATUS_BUFFER_TOO_SMALL = 4, /* an output buffer is too small; see call */
   RL_STATUS_IO = 5,               /* a stream read or write failed */
   RL_STATUS_INTERNAL = 6          /* anything else, including caught exceptions */
-} rl_status_t;
+};
 
 #define RL_ERROR_MESSAGE_CAPACITY 1024
 
-/* Host-owned error slot. On failure the plugin writes a NUL-terminated
- * message of at most RL_ERROR_MESSAGE_CAPACITY bytes (truncating if needed). */
+/* Host-owned error slot. On failure the plugin writes a NUL-terminated UTF-8
+ * message of at most RL_ERROR_MESSAGE_CAPACITY bytes, the NUL included
+ * (truncating on a character boundary if needed). On success its content is
+ * unspecified. */
 typedef struct rl_error {
   char message[RL_ERROR_MESSAGE_CAPACITY];
 } rl_error_t;
 
 /* ---------------------------------------------------------------- strings */
 
-/* A borrowed UTF-8 string slice; not necessarily NUL-terminated. */
+/* A borrowed UTF-8 string slice; not necessarily NUL-terminated. `ptr` may be
+ * NULL when `len` is 0. */
 typedef struct rl_string {
   const char *ptr;
   size_t len;
 } rl_string_t;
 
-/* Host-owned output stream (for checkpoints and renders). `write` returns
- * the number of bytes written, or -1 on error. */
+/* Host-owned output stream (for checkpoints and renders), valid for the call
+ * it is passed to. `write` returns the number of bytes written, which may be
+ * fewer than `size` (write the rest in another call), or -1 on error. */
 typedef struct rl_ostream {
   void *ctx;
   int64_t (*write)(const struct rl_ostream *stream, const void *buffer, uint64_t size);
 } rl_ostream_t;
 
-/* Host-owned input stream. `read` returns the number of bytes read (0 at the
- * end of the stream), or -1 on error. */
+/* Host-owned input stream, valid for the call it is passed to. `read`
+ * returns the number of bytes read, which may be fewer than `size` (read the
+ * rest in another call), 0 at the end of the stream, or -1 on error. */
 typedef struct rl_istream {
   void *ctx;
   int64_t (*read)(const struct rl_istream *stream, void *buffer, uint64_t size);
@@ -142,6 +178,10 @@ typedef enum rl_space_kind {
 
 #define RL_SPACE_MAX_RANK 4
 
+/* Tolerance of "the probabilities sum to 1" (a model's outcomes), used alike
+ * by hosts, checkers and sandboxes. */
+#define RL_MODEL_PROBABILITY_TOLERANCE 1e-9
+
 /* A space. For a box, `low` and `high` point to `size` doubles owned by the
  * instance that reported the space and stay valid until it is destroyed;
  * ±infinity is allowed for unbounded dimensions. For a discrete space they
@@ -155,6 +195,19 @@ typedef struct rl_space {
   const double *low;                   /* box: lower bounds (size elements) */
   const double *high;                  /* box: upper bounds (size elements) */
 } rl_space_t;
+
+/* Whether the flat value `v` (`space->size` elements) lies in `space`: a
+ * discrete value is an integer in 0 .. n-1, a box value finite and within
+ * [low, high] in every element. The one definition of "inside the space". */
+static inline int rl_space_contains(const rl_space_t *space, const double *v) {
+  uint64_t i;
+  if (space->kind == RL_SPACE_DISCRETE)
+    return v[0] >= 0.0 && v[0] < (double)space->n && v[0] == (double)(uint64_t)v[0];
+  if (space->kind != RL_SPACE_BOX) return 0;
+  for (i = 0; i < space->size; ++i)
+    if (!(v[i] >= space->low[i] && v[i] <= space->high[i]) || v[i] - v[i] != 0.0) return 0;
+  return 1;
+}
 
 /* ------------------------------------------------------------- parameters */
 
@@ -182,16 +235,21 @@ typedef struct rl_param_spec {
   double min;                /* inclusive lower bound, when flagged */
   double max;                /* inclusive upper bound, when flagged */
   const char *default_value; /* a TOML value literal ("0.1", "[64, 64]",
-                                "\"linear\""), or NULL: then the parameter is
+                                "\"linear\"") that lies within the bounds and
+                                choices, or NULL: then the parameter is
                                 absent unless the scenario sets it (and the
                                 scenario must set it if RL_PARAM_REQUIRED) */
-  const char *const *choices;/* string parameters: NULL-terminated list of the
-                                allowed values, or NULL for any string */
+  const char *const *choices;/* string parameters: NULL-terminated, non-empty
+                                list of the allowed values; NULL for any
+                                string (and for every other type) */
   const char *doc;           /* one sentence for `rlhost describe` */
 } rl_param_spec_t;
+/* A schema's names are unique lower_snake_case identifiers, min <= max when
+ * both are flagged, and REQUIRED parameters have no default. */
 
 /* A parameter value handed to create_*. Only the member named by `type` is
- * meaningful. Lists are borrowed for the create call only. */
+ * meaningful. Everything it points to (the name, strings, lists) is borrowed
+ * for the create call only: copy what you keep. */
 typedef struct rl_param_value {
   const char *name; /* NUL-terminated key */
   uint32_t type;    /* rl_param_type_t */
@@ -220,8 +278,8 @@ typedef enum rl_plugin_kind {
   RL_PLUGIN_AGENT = 1
 } rl_plugin_kind_t;
 
-/* Constant data describing one plugin; valid as long as the library is
- * loaded. */
+/* Constant data describing one plugin; valid, and unchanged, as long as the
+ * library is loaded. */
 typedef struct rl_plugin_descriptor {
   rl_version_t abi_version;     /* RL_ABI_VERSION_INIT when built */
   const char *id;               /* unique, lower_snake_case: "q_learning" */
@@ -229,14 +287,15 @@ typedef struct rl_plugin_descriptor {
   const char *version;          /* the plugin's own version: "1.2.0" */
   uint32_t kind;                /* rl_plugin_kind_t */
   const char *description;      /* one line */
-  const rl_param_spec_t *params;/* parameter schema, param_count entries */
+  const rl_param_spec_t *params;/* parameter schema, param_count entries;
+                                   may be NULL when param_count is 0 */
   size_t param_count;
 } rl_plugin_descriptor_t;
 
 /* ---------------------------------------------------------------- metrics */
 
 /* A named number reported by an instance. `name` is owned by the instance
- * and valid until it is destroyed. */
+ * and valid until it is destroyed; `value` is finite. */
 typedef struct rl_metric {
   const char *name;
   double value;
@@ -251,15 +310,19 @@ typedef enum rl_log_level {
   RL_LOG_ERROR = 3
 } rl_log_level_t;
 
-/* Services the host offers a plugin instance; valid until it is destroyed. */
+/* Services the host offers a plugin instance, passed to create_*: valid, with
+ * everything it points to, from that call until the instance's `destroy`
+ * returns. */
 typedef struct rl_host {
   rl_version_t abi_version;
   const char *name;    /* "rlhost" */
   const char *version; /* the host's version */
-  void *host_data;     /* reserved for the host */
-  /* Returns the host extension with this id, or NULL. */
+  void *host_data;     /* the host's own; a plugin does not touch it */
+  /* [within a call from the host] Returns the host extension with this id,
+   * valid as long as the rl_host_t, or NULL. */
   const void *(*get_extension)(const struct rl_host *host, const char *id);
-  /* Writes a message to the host's log. `message` is NUL-terminated. */
+  /* [within a call from the host] Writes a message (NUL-terminated UTF-8) to
+   * the host's log; `level` is an rl_log_level_t. */
   void (*log)(const struct rl_host *host, uint32_t level, const char *message);
 } rl_host_t;
 
@@ -278,15 +341,15 @@ typedef struct rl_env {
   const rl_plugin_descriptor_t *descriptor;
   void *data; /* the plugin's own */
 
-  /* Frees the instance. Never fails. */
+  /* [any time] Frees the instance. Never fails. */
   void (*destroy)(const struct rl_env *env);
 
-  /* Writes the observation / action space into `out`. Constant for the life
-   * of the instance; callable at any time after create. */
+  /* [any time] Writes the observation / action space into `out`. Constant
+   * for the life of the instance. */
   rl_status_t (*observation_space)(const struct rl_env *env, rl_space_t *out, rl_error_t *err);
   rl_status_t (*action_space)(const struct rl_env *env, rl_space_t *out, rl_error_t *err);
 
-  /* Starts an episode. Re-seeds the environment's generator from `seed`
+  /* [any time] Starts an episode. Re-seeds the environment's generator from `seed`
    * (same seed, same episode, whatever episodes came before: the host
    * relies on it to checkpoint runs between episodes) and writes the first
    * observation into `observation` (`length` must equal the observation
@@ -294,21 +357,23 @@ typedef struct rl_env {
   rl_status_t (*reset)(const struct rl_env *env, uint64_t seed, double *observation,
                        size_t length, rl_error_t *err);
 
-  /* Applies `action` (action-space size elements), writes the next
-   * observation and the result. An action outside the action space returns
+  /* [after reset, until a step ends the episode] Applies `action`
+   * (action-space size elements), writes the next observation and the
+   * result. An action outside the action space returns
    * RL_STATUS_INVALID_ARGUMENT. */
   rl_status_t (*step)(const struct rl_env *env, const double *action, size_t action_length,
                       double *observation, size_t observation_length,
                       rl_step_result_t *result, rl_error_t *err);
 
-  /* Writes the metrics of the current (or just ended) episode, such as
-   * "success" (1 or 0). The names and their order are the same after every
-   * call on one instance. If `capacity` is too small, writes nothing, sets
-   * `*count` to the number needed and returns RL_STATUS_BUFFER_TOO_SMALL. */
+  /* [any time after the first reset] Writes the metrics of the current (or
+   * just ended) episode, such as "success" (1 or 0), by the buffer protocol
+   * above. The names and their order are the same after every call on one
+   * instance. */
   rl_status_t (*episode_metrics)(const struct rl_env *env, rl_metric_t *out, size_t capacity,
                                  size_t *count, rl_error_t *err);
 
-  /* Returns the extension with this id, or NULL if the instance has none. */
+  /* [any time] Returns the extension with this id, owned by the instance and
+   * valid until it is destroyed, or NULL if the instance has none. */
   const void *(*get_extension)(const struct rl_env *env, const char *id);
 } rl_env_t;
 
@@ -338,28 +403,30 @@ typedef struct rl_agent {
   const rl_plugin_descriptor_t *descriptor;
   void *data; /* the plugin's own */
 
-  /* Frees the instance. Never fails. */
+  /* [any time] Frees the instance. Never fails. */
   void (*destroy)(const struct rl_agent *agent);
 
-  /* Starts an episode. `training` is 1 when the host will call `observe`
+  /* [between episodes] Starts an episode. `training` is 1 when the host will call `observe`
    * and the agent may learn, 0 for evaluation. */
   rl_status_t (*begin_episode)(const struct rl_agent *agent, uint8_t training, rl_error_t *err);
 
-  /* Chooses an action for `observation` and writes it into `action`
+  /* [in an episode] Chooses an action for `observation` and writes it into `action`
    * (action-space size elements). `explore` is 0 in evaluation: the agent
    * should then act greedily / deterministically. */
   rl_status_t (*act)(const struct rl_agent *agent, const double *observation,
                      size_t observation_length, uint8_t explore, double *action,
                      size_t action_length, rl_error_t *err);
 
-  /* Reports the outcome of the last action (training episodes only). */
+  /* [in a training episode, after act] Reports the outcome of the last
+   * action. The host calls it once after every act of a training episode. */
   rl_status_t (*observe)(const struct rl_agent *agent, const rl_transition_t *transition,
                          rl_error_t *err);
 
-  /* Ends the episode and says why. */
+  /* [in an episode] Ends the episode and says why (an rl_episode_end_t). */
   rl_status_t (*end_episode)(const struct rl_agent *agent, uint32_t reason, rl_error_t *err);
 
-  /* Returns the extension with this id, or NULL if the instance has none. */
+  /* [any time] Returns the extension with this id, owned by the instance and
+   * valid until it is destroyed, or NULL if the instance has none. */
   const void *(*get_extension)(const struct rl_agent *agent, const char *id);
 } rl_agent_t;
 
@@ -367,6 +434,7 @@ typedef struct rl_agent {
 
 #define RL_PLUGIN_FACTORY_ID "rl.plugin_factory.v1"
 
+/* [any thread, any time] for every function of the factory. */
 typedef struct rl_plugin_factory {
   /* Number of plugins in this library. */
   uint32_t (*count)(const struct rl_plugin_factory *factory);
@@ -376,7 +444,8 @@ typedef struct rl_plugin_factory {
                                               uint32_t index);
 
   /* Creates the environment with this id. On success writes a new instance
-   * to `*out`, owned by the caller, who frees it with `(*out)->destroy`. */
+   * to `*out`, owned by the caller, who frees it with `(*out)->destroy`.
+   * Parameters the plugin refuses return RL_STATUS_INVALID_ARGUMENT. */
   rl_status_t (*create_env)(const struct rl_plugin_factory *factory, const char *id,
                             const rl_params_t *params, const rl_host_t *host, rl_env_t **out,
                             rl_error_t *err);
@@ -395,11 +464,20 @@ typedef struct rl_plugin_factory {
  * rl_plugin_entry = { RL_ABI_VERSION_INIT, my_get_factory };`
  * It must be constant-initialised so the host can read `abi_version` before
  * calling anything in the library. */
-typedef struct {
+typedef struct rl_plugin_entry {
   rl_version_t abi_version;
-  /* Returns the factory with this id (RL_PLUGIN_FACTORY_ID), or NULL. */
+  /* [any thread, any time] Returns the factory with this id
+   * (RL_PLUGIN_FACTORY_ID), valid as long as the library is loaded, or
+   * NULL. */
   const void *(*get_factory)(const char *factory_id);
 } rl_plugin_entry_t;
+
+/* The declaration of the entry, so that a misspelt definition does not
+ * compile. A tool that must define something else under this name (a test
+ * of the loader) defines RL_PLUGIN_NO_ENTRY_DECLARATION first. */
+#ifndef RL_PLUGIN_NO_ENTRY_DECLARATION
+RL_EXPORT extern const rl_plugin_entry_t rl_plugin_entry;
+#endif
 
 /* ============================================================= extensions */
 
@@ -421,9 +499,10 @@ typedef struct rl_model_outcome {
  * single self-loop with probability 1, reward 0 and terminal = 1. */
 typedef struct rl_env_tabular_model {
   rl_status_t (*size)(const rl_env_t *env, uint64_t *states, uint64_t *actions, rl_error_t *err);
-  /* Writes the outcomes of (state, action), probabilities summing to 1. If
-   * `capacity` is too small, writes nothing, sets `*count` to the number
-   * needed and returns RL_STATUS_BUFFER_TOO_SMALL. */
+  /* Writes the outcomes of (state, action) by the buffer protocol above:
+   * probabilities in [0, 1] summing to 1 within
+   * RL_MODEL_PROBABILITY_TOLERANCE, next states below the number of states.
+   * Sampled `step`s follow these probabilities (`rlhost check` tests it). */
   rl_status_t (*outcomes)(const rl_env_t *env, uint64_t state, uint64_t action,
                           rl_model_outcome_t *out, size_t capacity, size_t *count,
                           rl_error_t *err);

@@ -10,3 +10,4 @@
 #include <rl/sdk/schema.hpp>
 #include <rl/sdk/serialize.hpp>
 #include <rl/sdk/space.hpp>
+#include <rl/sdk/streams.hpp>
