@@ -71,7 +71,10 @@
  *     metrics, a model's outcomes) follow one protocol: with `capacity` 0,
  *     `out` may be NULL; if `capacity` is too small the callee writes
  *     nothing, sets `*count` to the number needed and returns
- *     RL_STATUS_BUFFER_TOO_SMALL; on success `*count` is the number written.
+ *     RL_STATUS_BUFFER_TOO_SMALL (it may write a message into `err`); on
+ *     success `*count` is the number written.
+ *   - After a failed `load` of a saved state, the instance may only be
+ *     destroyed.
  *
  * Values:
  *   - Observations and actions are flat arrays of `double` whose length is
@@ -184,8 +187,9 @@ typedef enum rl_space_kind {
 
 /* A space. For a box, `low` and `high` point to `size` doubles owned by the
  * instance that reported the space and stay valid until it is destroyed;
- * ±infinity is allowed for unbounded dimensions. For a discrete space they
- * are NULL, `rank` is 0 and `size` is 1. */
+ * ±infinity is allowed for unbounded dimensions, and `n` is 0. For a discrete
+ * space they are NULL, `rank` is 0, `shape` is all zero and `size` is 1.
+ * Members that do not apply are written as zero and ignored when read. */
 typedef struct rl_space {
   uint32_t kind;                       /* rl_space_kind_t */
   uint32_t rank;                       /* box: number of dimensions, ≥ 1 */
@@ -247,8 +251,10 @@ typedef struct rl_param_spec {
 /* A schema's names are unique lower_snake_case identifiers, min <= max when
  * both are flagged, and REQUIRED parameters have no default. */
 
-/* A parameter value handed to create_*. Only the member named by `type` is
- * meaningful. Everything it points to (the name, strings, lists) is borrowed
+/* A parameter value handed to create_*. `type` is the schema's type for the
+ * name (a REAL given as an integer literal arrives converted, as REAL). Only
+ * the member named by `type` is meaningful; list pointers may be NULL when
+ * `count` is 0. Everything it points to (the name, strings, lists) is borrowed
  * for the create call only: copy what you keep. */
 typedef struct rl_param_value {
   const char *name; /* NUL-terminated key */
@@ -265,7 +271,8 @@ typedef struct rl_param_value {
 } rl_param_value_t;
 
 /* The parameters of one instance: every parameter of the schema that has a
- * default or that the scenario set, already validated against the schema. */
+ * default or that the scenario set, already validated against the schema.
+ * Never NULL in create_*; `items` may be NULL when `count` is 0. */
 typedef struct rl_params {
   const rl_param_value_t *items;
   size_t count;
@@ -387,7 +394,8 @@ typedef enum rl_episode_end {
   RL_EPISODE_ABORTED = 3     /* the host stopped the episode (error, budget) */
 } rl_episode_end_t;
 
-/* One transition, reported to the agent after the `act` that chose it. */
+/* One transition, reported to the agent after the `act` that chose it;
+ * `action` holds exactly what that `act` wrote. */
 typedef struct rl_transition {
   const double *action;      /* the action taken (action-space size) */
   size_t action_length;
@@ -467,8 +475,8 @@ typedef struct rl_plugin_factory {
 typedef struct rl_plugin_entry {
   rl_version_t abi_version;
   /* [any thread, any time] Returns the factory with this id
-   * (RL_PLUGIN_FACTORY_ID), valid as long as the library is loaded, or
-   * NULL. */
+   * (RL_PLUGIN_FACTORY_ID), valid as long as the library is loaded, or NULL
+   * (also for a NULL id). */
   const void *(*get_factory)(const char *factory_id);
 } rl_plugin_entry_t;
 
