@@ -135,7 +135,7 @@ impl<'a> Params<'a> {
             .ok_or_else(|| Error::invalid_argument(format!("missing parameter '{}'", name)))?;
         if v.type_ != t {
             return Err(Error::invalid_argument(format!(
-                "parameter '{}' is a {}, not a {}",
+                "parameter '{}' has type {}, not {}",
                 name,
                 type_name(v.type_),
                 type_name(t)
