@@ -37,7 +37,7 @@ pub struct QLearning {
     episodes: u64,
     // the current episode
     training: bool,
-    last: (u64, u64), // (S, A) of the last act
+    last_state: u64, // S of the last act
     error_sum: f64,
     error_count: u64,
     last_mean_abs_error: f64,
@@ -79,13 +79,10 @@ impl QLearning {
     }
 
     fn update(&mut self, action: u64, reward: f64, next: u64, terminated: bool) -> Result<()> {
-        let (s, a) = self.last;
-        if action != a {
-            return Err(Error::invalid_argument(format!(
-                "{}: observe reports action {}, but act chose {}",
-                ID, action, a
-            )));
-        }
+        // S from the last act; A as reported (the action taken, which
+        // off-policy Q-learning may learn from even if act chose another).
+        let s = self.last_state;
+        let a = action;
         // max_a Q(terminal, a) = 0; a truncated episode still bootstraps.
         let max_next = if terminated { 0.0 } else { self.row(next).iter().cloned().fold(f64::NEG_INFINITY, f64::max) };
         let i = (s * self.actions + a) as usize;
@@ -141,7 +138,7 @@ impl Agent for QLearning {
             epsilon: epsilon0,
             episodes: 0,
             training: false,
-            last: (0, 0),
+            last_state: 0,
             error_sum: 0.0,
             error_count: 0,
             last_mean_abs_error: 0.0,
@@ -199,7 +196,7 @@ impl Agent for QLearning {
 impl DiscreteAgent for QLearning {
     fn act_discrete(&mut self, state: u64, explore: bool) -> Result<u64> {
         let a = self.choose(state, explore);
-        self.last = (state, a);
+        self.last_state = state;
         Ok(a)
     }
     fn observe_discrete(&mut self, t: &DiscreteTransition) -> Result<()> {
