@@ -6,11 +6,19 @@
 #include <rl/plugin.h>
 
 #include <stdio.h>
+#include <string.h>
 
 #define SIZE(T) printf("size %s %zu %zu\n", #T, sizeof(T), (size_t)_Alignof(T))
 #define FIELD(T, f) printf("field %s.%s %zu %zu\n", #T, #f, offsetof(T, f), sizeof(((T *)0)->f))
 #define INT(c) printf("const %s %lld\n", #c, (long long)(c))
+#define REAL(c) print_real(#c, c)
 #define STR(c) printf("const %s \"%s\"\n", #c, c)
+
+static void print_real(const char *name, double x) {
+  unsigned long long bits;
+  memcpy(&bits, &x, sizeof bits);
+  printf("const %s bits %016llx\n", name, bits);
+}
 
 int main(void) {
   rl_version_t init = RL_ABI_VERSION_INIT;
@@ -55,6 +63,7 @@ int main(void) {
   INT(RL_SPACE_DISCRETE);
   INT(RL_SPACE_BOX);
   INT(RL_SPACE_MAX_RANK);
+  REAL(RL_MODEL_PROBABILITY_TOLERANCE);
   SIZE(rl_space_t);
   FIELD(rl_space_t, kind);
   FIELD(rl_space_t, rank);

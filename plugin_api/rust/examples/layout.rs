@@ -58,6 +58,12 @@ macro_rules! int {
     };
 }
 
+macro_rules! real {
+    ($c:ident) => {
+        println!("const {} bits {:016x}", stringify!($c), $c.to_bits())
+    };
+}
+
 macro_rules! string {
     ($c:ident) => {
         println!("const {} \"{}\"", stringify!($c), c_str($c))
@@ -92,6 +98,7 @@ fn main() {
     int!(RL_SPACE_DISCRETE);
     int!(RL_SPACE_BOX);
     int!(RL_SPACE_MAX_RANK);
+    real!(RL_MODEL_PROBABILITY_TOLERANCE);
     layout!(rl_space_t { kind, rank, n, shape, size, low, high });
 
     size!(rl_param_type_t);

@@ -42,7 +42,7 @@ pub const RL_PLUGIN_ENTRY_SYMBOL: &[u8] = b"rl_plugin_entry\0";
 
 // ------------------------------------------------------------------- errors
 
-/// `rl_status_t`: a C enum, passed as a 32-bit integer.
+/// `rl_status_t`: a 32-bit integer.
 pub type rl_status_t = i32;
 pub const RL_STATUS_OK: rl_status_t = 0;
 pub const RL_STATUS_INVALID_ARGUMENT: rl_status_t = 1;
@@ -92,6 +92,9 @@ pub const RL_SPACE_DISCRETE: rl_space_kind_t = 0;
 pub const RL_SPACE_BOX: rl_space_kind_t = 1;
 
 pub const RL_SPACE_MAX_RANK: usize = 4;
+
+/// Tolerance of "the probabilities sum to 1" (a model's outcomes).
+pub const RL_MODEL_PROBABILITY_TOLERANCE: f64 = 1e-9;
 
 #[repr(C)]
 #[derive(Clone, Copy, Debug)]
