@@ -4,10 +4,12 @@ namespace rl::mc {
 
 MonteCarlo::MonteCarlo(const sdk::Params& params, const sdk::Space& observation,
                        const sdk::Space& action, const sdk::Host& host, uint64_t seed)
-    : ControlAgent("monte_carlo", "mean_abs_return_error",
-                   tabular::ControlParams::read("monte_carlo", params, host), observation,
-                   action, seed),
-      first_visit_(params.boolean("first_visit")),
+    : MonteCarlo(Config::schema.read(params, "monte_carlo"), observation, action, host, seed) {}
+
+MonteCarlo::MonteCarlo(const Config& config, const sdk::Space& observation,
+                       const sdk::Space& action, const sdk::Host& host, uint64_t seed)
+    : ControlAgent("monte_carlo", "mean_abs_return_error", config, host, observation, action, seed),
+      first_visit_(config.first_visit),
       first_t_(q_.states() * q_.actions(), 0),
       seen_in_(q_.states() * q_.actions(), 0) {
   episode_.reserve(1024);

@@ -3,8 +3,9 @@
 #pragma once
 
 #include <rl/tabular/control_agent.hpp>
-
 #include <vector>
+
+#include "config.hpp"
 
 namespace rl::mc {
 
@@ -22,6 +23,9 @@ class MonteCarlo final : public tabular::ControlAgent {
   void end_episode(rl_episode_end_t reason) override;
 
  private:
+  MonteCarlo(const Config& config, const sdk::Space& observation, const sdk::Space& action,
+             const sdk::Host& host, uint64_t seed);
+
   struct Step {
     uint64_t sa;    // S_t · |A| + A_t
     double reward;  // R_{t+1}

@@ -3,6 +3,8 @@
 
 #include <rl/tabular/control_agent.hpp>
 
+#include "config.hpp"
+
 namespace rl::td {
 
 // The per-step updates are defined in the class, so that they inline into

@@ -3,6 +3,8 @@
 
 #include <rl/tabular/control_agent.hpp>
 
+#include "config.hpp"
+
 namespace rl::td {
 
 // The per-step updates are defined in the class, so that they inline into
@@ -25,7 +27,7 @@ class Sarsa final : public tabular::ControlAgent {
   void observe_discrete(const sdk::DiscreteTransition& transition) override {
     const uint64_t s = s_, a = a_;
     const double r = transition.reward;
-    double q_next = 0.0;  // Q(terminal, ·) = 0
+    double q_next = 0.0;           // Q(terminal, ·) = 0
     if (!transition.terminated) {  // a truncated episode still bootstraps from Q(S', A')
       next_s_ = transition.next_state;
       next_a_ = choose(next_s_, true);

@@ -1,14 +1,13 @@
 // lib_tabular: ε schedules, step sizes, the ε-greedy policy, parameter checks.
-#include "support.hpp"
-
+#include <catch2/catch.hpp>
+#include <cmath>
 #include <rl/tabular/control_params.hpp>
 #include <rl/tabular/epsilon_greedy.hpp>
 #include <rl/tabular/epsilon_schedule.hpp>
 #include <rl/tabular/step_size.hpp>
 
-#include <catch2/catch.hpp>
-
-#include <cmath>
+#include "q_learning.hpp"
+#include "support.hpp"
 
 using namespace rl::tabular;
 using tabular_test::FakeHost;
@@ -24,7 +23,7 @@ TEST_CASE("tabular: epsilon schedules follow their formulas in k and stop at eps
   CHECK(linear.at(0) == Approx(0.5));
   CHECK(linear.at(1) == Approx(0.4));
   CHECK(linear.at(4) == Approx(0.1));
-  CHECK(linear.at(5) == Approx(0.05));   // 0.5 − 0.5 = 0 < ε_min
+  CHECK(linear.at(5) == Approx(0.05));  // 0.5 − 0.5 = 0 < ε_min
   CHECK(linear.at(100) == Approx(0.05));
 
   EpsilonSchedule exponential{EpsilonScheduleKind::Exponential, 0.8, 0.5, 0.06};
@@ -32,9 +31,6 @@ TEST_CASE("tabular: epsilon schedules follow their formulas in k and stop at eps
   CHECK(exponential.at(1) == Approx(0.4));
   CHECK(exponential.at(3) == Approx(0.1));
   CHECK(exponential.at(4) == Approx(0.06));  // 0.05 < ε_min
-
-  CHECK_THROWS_WITH(parse_epsilon_schedule("cosine"), Catch::Contains("cosine") &&
-                                                          Catch::Contains("linear"));
 }
 
 TEST_CASE("tabular: inverse_count step size is 1/N(s,a) per pair, constant stays alpha") {
@@ -81,37 +77,44 @@ TEST_CASE("tabular: epsilon-greedy: one draw when exploiting, the epsilon-soft f
 TEST_CASE("tabular: control parameters: errors name the parameter, its value and what is allowed") {
   FakeHost host;
   const auto& d = td_lib().descriptor("q_learning");
-  auto read = [&](ParamSet p) { return ControlParams::read("q_learning", p.sdk(), host.sdk()); };
+  auto read = [&](ParamSet p) {
+    const rl::td::Config c = rl::td::Config::schema.read(p.sdk(), "q_learning");
+    c.validate("q_learning", host.sdk());
+    return c;
+  };
 
-  const ControlParams defaults = read(ParamSet(d));
+  const rl::td::Config defaults = read(ParamSet(d));
   CHECK(defaults.gamma == 0.99);
   CHECK(defaults.alpha == 0.1);
   CHECK(defaults.step_size == StepSizeKind::Constant);
-  CHECK(defaults.epsilon.epsilon == 0.1);
-  CHECK(defaults.epsilon.kind == EpsilonScheduleKind::Constant);
-  CHECK(defaults.epsilon.epsilon_min == 0.01);
+  CHECK(defaults.epsilon == 0.1);
+  CHECK(defaults.epsilon_schedule == EpsilonScheduleKind::Constant);
+  CHECK(defaults.epsilon_min == 0.01);
   CHECK(defaults.initial_q == 0.0);
+  CHECK(!defaults.epsilon_decay);
 
   CHECK_THROWS_WITH(read(ParamSet(d).real("alpha", 0.0)),
-                    Catch::Contains("alpha = 0") && Catch::Contains("0 < alpha"));
+                    Catch::Contains("'alpha' = 0") && Catch::Contains("0 < alpha"));
   // With 1/N the constant alpha is unused, so 0 is harmless.
   CHECK_NOTHROW(read(ParamSet(d).real("alpha", 0.0).string("step_size", "inverse_count")));
+  CHECK_THROWS_WITH(read(ParamSet(d).string("epsilon_schedule", "cosine")),
+                    Catch::Contains("cosine") && Catch::Contains("linear"));
   CHECK_THROWS_WITH(read(ParamSet(d).string("epsilon_schedule", "linear")),
                     Catch::Contains("epsilon_decay") && Catch::Contains("linear"));
-  CHECK_THROWS_WITH(read(ParamSet(d)
-                             .string("epsilon_schedule", "exponential")
-                             .real("epsilon_decay", 0.0)),
-                    Catch::Contains("epsilon_decay = 0") && Catch::Contains("(0, 1]"));
+  CHECK_THROWS_WITH(
+      read(ParamSet(d).string("epsilon_schedule", "exponential").real("epsilon_decay", 0.0)),
+      Catch::Contains("'epsilon_decay' = 0") && Catch::Contains("(0, 1]"));
   CHECK_THROWS_WITH(read(ParamSet(d)
                              .string("epsilon_schedule", "linear")
                              .real("epsilon_decay", 0.01)
                              .real("epsilon", 0.1)
                              .real("epsilon_min", 0.2)),
-                    Catch::Contains("epsilon_min = 0.2") && Catch::Contains("epsilon = 0.1"));
-  const ControlParams exp = read(
-      ParamSet(d).string("epsilon_schedule", "exponential").real("epsilon_decay", 0.99));
-  CHECK(exp.epsilon.kind == EpsilonScheduleKind::Exponential);
-  CHECK(exp.epsilon.decay == 0.99);
+                    Catch::Contains("'epsilon_min' = 0.2") && Catch::Contains("epsilon = 0.1"));
+  const rl::td::Config exp =
+      read(ParamSet(d).string("epsilon_schedule", "exponential").real("epsilon_decay", 0.99));
+  CHECK(exp.epsilon_schedule == EpsilonScheduleKind::Exponential);
+  CHECK(exp.epsilon_decay == 0.99);
+  CHECK(exp.schedule().decay == 0.99);
 
   CHECK(host.log.empty());
   read(ParamSet(d).real("epsilon_decay", 0.5));

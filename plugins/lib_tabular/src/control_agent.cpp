@@ -4,31 +4,36 @@ namespace rl::tabular {
 
 namespace {
 constexpr uint32_t kCheckpointVersion = 1;
+
+const ControlParams& validated(const char* id, const ControlParams& params, const sdk::Host& host) {
+  params.validate(id, host);
+  return params;
 }
+}  // namespace
 
 ControlAgent::ControlAgent(const char* id, const char* error_metric, const ControlParams& params,
-                           const sdk::Space& observation, const sdk::Space& action, uint64_t seed)
+                           const sdk::Host& host, const sdk::Space& observation,
+                           const sdk::Space& action, uint64_t seed)
     : id_(id),
-      params_(params),
+      params_(validated(id, params, host)),
       gamma_(params.gamma),
       q_((require_discrete(id, observation, action), observation.n()), action.n(),
          params.initial_q),
       alpha_(params.step_size, params.alpha, observation.n() * action.n()),
       rng_(seed),
-      epsilon_(params.epsilon.at(0)),
+      epsilon_(params.schedule().at(0)),
       error_metric_(error_metric) {}
 
 void ControlAgent::begin_episode(bool training) {
   training_ = training;
-  if (training) epsilon_ = params_.epsilon.at(episodes_++);
+  if (training) epsilon_ = params_.schedule().at(episodes_++);
   error_sum_ = 0.0;
   error_count_ = 0;
 }
 
 void ControlAgent::end_episode(rl_episode_end_t) {
   if (training_)
-    last_mean_abs_error_ =
-        error_count_ ? error_sum_ / static_cast<double>(error_count_) : 0.0;
+    last_mean_abs_error_ = error_count_ ? error_sum_ / static_cast<double>(error_count_) : 0.0;
   training_ = false;
 }
 
@@ -57,8 +62,8 @@ void ControlAgent::load(sdk::ByteReader& in) {
   if (states != q_.states() || actions != q_.actions())
     throw sdk::invalid_argument(std::string(id_) + ": the checkpoint holds " +
                                 std::to_string(states) + " states x " + std::to_string(actions) +
-                                " actions; this agent has " + std::to_string(q_.states()) +
-                                " x " + std::to_string(q_.actions()));
+                                " actions; this agent has " + std::to_string(q_.states()) + " x " +
+                                std::to_string(q_.actions()));
   in.vector(q_.data(), static_cast<int64_t>(states * actions));
   in.vector(alpha_.counts(), static_cast<int64_t>(alpha_.counts().size()));
   in.rng(rng_);

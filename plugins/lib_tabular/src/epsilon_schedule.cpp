@@ -1,19 +1,8 @@
-#include <rl/tabular/epsilon_schedule.hpp>
-
-#include <rl/sdk/error.hpp>
-
 #include <algorithm>
 #include <cmath>
+#include <rl/tabular/epsilon_schedule.hpp>
 
 namespace rl::tabular {
-
-EpsilonScheduleKind parse_epsilon_schedule(const std::string& name) {
-  if (name == "constant") return EpsilonScheduleKind::Constant;
-  if (name == "linear") return EpsilonScheduleKind::Linear;
-  if (name == "exponential") return EpsilonScheduleKind::Exponential;
-  throw sdk::invalid_argument("epsilon_schedule = '" + name +
-                              "' is not known; allowed: 'constant', 'linear', 'exponential'");
-}
 
 double EpsilonSchedule::at(uint64_t k) const {
   const double kk = static_cast<double>(k);

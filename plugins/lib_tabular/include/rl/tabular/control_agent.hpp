@@ -25,9 +25,12 @@ class ControlAgent : public sdk::Agent,
                      public sdk::TabularValues {
  public:
   // `id` names the agent in errors and checkpoints; `error_metric` names the
-  // mean |target − q| over the last training episode's updates.
+  // mean |target − q| over the last training episode's updates. `params`
+  // come from the agent's schema; their cross-checks run here (warnings go
+  // to `host`).
   ControlAgent(const char* id, const char* error_metric, const ControlParams& params,
-               const sdk::Space& observation, const sdk::Space& action, uint64_t seed);
+               const sdk::Host& host, const sdk::Space& observation, const sdk::Space& action,
+               uint64_t seed);
 
   // Training episodes advance ε's schedule (k = training episodes begun before).
   void begin_episode(bool training) override;

@@ -5,20 +5,17 @@
 #pragma once
 
 #include <cstdint>
-#include <string>
 
 namespace rl::tabular {
 
 enum class EpsilonScheduleKind { Constant, Linear, Exponential };
 
-// "constant" | "linear" | "exponential"; throws rl::sdk::invalid_argument otherwise.
-EpsilonScheduleKind parse_epsilon_schedule(const std::string& name);
-
+// Built from the parameters (ControlParams::schedule), which hold the defaults.
 struct EpsilonSchedule {
-  EpsilonScheduleKind kind = EpsilonScheduleKind::Constant;
-  double epsilon = 0.1;
-  double decay = 0.0;
-  double epsilon_min = 0.0;
+  EpsilonScheduleKind kind;
+  double epsilon;
+  double decay;
+  double epsilon_min;
 
   double at(uint64_t k) const;
 };
