@@ -1,36 +1,33 @@
 #include "planning_agent.hpp"
 
 #include <rl/tabular/spaces.hpp>
-
 #include <sstream>
 #include <string>
 
 namespace rl::dp {
 
-PlanningParams PlanningParams::read(const char* agent, const sdk::Params& params) {
-  PlanningParams p;
-  p.gamma = params.real("gamma");
-  p.tolerance = params.real("tolerance");
-  const int64_t max_iterations = params.integer("max_iterations");
-  if (!(p.tolerance > 0.0)) {
-    std::ostringstream msg;
-    msg << agent << ": tolerance = " << p.tolerance
-        << " can never be reached by a sweep; it must be > 0 (e.g. 1e-10)";
-    throw sdk::invalid_argument(msg.str());
-  }
-  if (max_iterations < 1)
-    throw sdk::invalid_argument(std::string(agent) + ": max_iterations = " +
-                                std::to_string(max_iterations) + " must be >= 1");
-  p.max_iterations = static_cast<uint64_t>(max_iterations);
-  return p;
+void PlanningParams::validate(const char* agent) const {
+  if (!(tolerance > 0.0))
+    sdk::bad_param(agent, "tolerance", tolerance,
+                   "can never be reached by a sweep; it must be > 0 (e.g. 1e-10)");
 }
+
+namespace {
+
+const PlanningParams& validated(const char* id, const PlanningParams& params) {
+  params.validate(id);
+  return params;
+}
+
+}  // namespace
 
 void fail_to_converge(const char* agent, const char* what, const Sweeps& run,
                       const PlanningParams& params) {
   std::ostringstream msg;
-  msg << agent << ": " << what << " did not converge within max_iterations = "
-      << params.max_iterations << " sweeps (the last sweep still changed a value by "
-      << run.delta << ", tolerance = " << params.tolerance << ")";
+  msg << agent << ": " << what
+      << " did not converge within max_iterations = " << params.max_iterations
+      << " sweeps (the last sweep still changed a value by " << sdk::format_number(run.delta)
+      << ", tolerance = " << sdk::format_number(params.tolerance) << ")";
   if (params.gamma >= 1.0)
     msg << "; with gamma = 1 the values diverge unless the policy reaches a terminal state "
            "(or earns 0 forever): use gamma < 1 or another policy";
@@ -39,19 +36,18 @@ void fail_to_converge(const char* agent, const char* what, const Sweeps& run,
   throw sdk::invalid_argument(msg.str());
 }
 
-PlanningAgent::PlanningAgent(const char* id, const sdk::Params& params,
+PlanningAgent::PlanningAgent(const char* id, const PlanningParams& params,
                              const sdk::Space& observation, const sdk::Space& action,
                              const sdk::Host& host)
-    : id_(id), params_(PlanningParams::read(id, params)) {
+    : id_(id), params_(validated(id, params)) {
   tabular::require_discrete(id, observation, action);
   mdp_ = Mdp::read(host);
   tabular::validate_model(id, mdp_);
   if (observation.n() != mdp_.states || action.n() != mdp_.actions)
-    throw sdk::invalid_argument(std::string(id) + ": the environment's model has " +
-                                std::to_string(mdp_.states) + " states and " +
-                                std::to_string(mdp_.actions) +
-                                " actions, but its spaces are " + tabular::describe(observation) +
-                                " and " + tabular::describe(action));
+    throw sdk::invalid_argument(
+        std::string(id) + ": the environment's model has " + std::to_string(mdp_.states) +
+        " states and " + std::to_string(mdp_.actions) + " actions, but its spaces are " +
+        tabular::describe(observation) + " and " + tabular::describe(action));
   v_.assign(mdp_.states, 0.0);
   policy_.assign(mdp_.states, 0);
 }
@@ -77,7 +73,8 @@ void PlanningAgent::load(sdk::ByteReader& in) {
   in.pod(iterations_);
   for (int64_t a : policy_)
     if (a < 0 || static_cast<uint64_t>(a) >= mdp_.actions)
-      throw sdk::Error(RL_STATUS_IO, std::string(id_) + ": corrupt checkpoint (action out of range)");
+      throw sdk::Error(RL_STATUS_IO,
+                       std::string(id_) + ": corrupt checkpoint (action out of range)");
 }
 
 void PlanningAgent::training_metrics(std::vector<sdk::Metric>& out) const {

@@ -3,25 +3,17 @@
 // policy they planned. Values, policy and sweep count are their state.
 #pragma once
 
+#include <cstdint>
 #include <rl/sdk.hpp>
 #include <rl/tabular/bellman.hpp>
-
-#include <cstdint>
 #include <span>
 #include <vector>
+
+#include "config.hpp"
 
 namespace rl::dp {
 
 using tabular::Mdp;
-
-struct PlanningParams {
-  double gamma = 0.9;
-  double tolerance = 1e-10;      // θ: stop when a sweep changes no value by θ or more
-  uint64_t max_iterations = 100000;  // sweeps allowed per evaluation / for value iteration
-
-  // Reads gamma, tolerance, max_iterations; tolerance must be > 0.
-  static PlanningParams read(const char* agent, const sdk::Params& params);
-};
 
 // Outcome of a run of sweeps.
 struct Sweeps {
@@ -54,9 +46,10 @@ class PlanningAgent : public sdk::Agent,
   uint64_t iterations() const { return iterations_; }
 
  protected:
-  // Checks the spaces, reads the model (a clear error when there is none)
-  // and checks that it matches the spaces.
-  PlanningAgent(const char* id, const sdk::Params& params, const sdk::Space& observation,
+  // Checks `params` (read by the agent's schema) and the spaces, reads the
+  // model (a clear error when there is none) and checks that it matches the
+  // spaces.
+  PlanningAgent(const char* id, const PlanningParams& params, const sdk::Space& observation,
                 const sdk::Space& action, const sdk::Host& host);
 
   const char* id_;

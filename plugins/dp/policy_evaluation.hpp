@@ -9,8 +9,8 @@ namespace rl::dp {
 // deterministic π) in place, until a sweep changes no value by θ or more, or
 // `max_sweeps` sweeps are done. `v` holds the initial estimate (V(terminal)
 // stays untouched because terminal outcomes never bootstrap).
-Sweeps evaluate_policy(const Mdp& mdp, const std::vector<int64_t>& pi, double gamma,
-                       double theta, uint64_t max_sweeps, std::vector<double>& v);
+Sweeps evaluate_policy(const Mdp& mdp, const std::vector<int64_t>& pi, double gamma, double theta,
+                       uint64_t max_sweeps, std::vector<double>& v);
 
 // The `policy_evaluation` agent: evaluates the policy given as `policy`
 // (one action per state) and acts by it.
@@ -18,6 +18,10 @@ class PolicyEvaluation : public PlanningAgent {
  public:
   PolicyEvaluation(const sdk::Params& params, const sdk::Space& observation,
                    const sdk::Space& action, const sdk::Host& host, uint64_t seed);
+
+ private:
+  PolicyEvaluation(const EvaluationConfig& config, const sdk::Space& observation,
+                   const sdk::Space& action, const sdk::Host& host);
 };
 
 }  // namespace rl::dp

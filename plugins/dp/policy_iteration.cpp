@@ -5,9 +5,8 @@
 namespace rl::dp {
 
 // S&B's boxed "Policy Iteration (using iterative policy evaluation)".
-PolicyIterationRun policy_iteration(const Mdp& mdp, double gamma, double theta,
-                                    uint64_t max_sweeps, std::vector<double>& v,
-                                    std::vector<int64_t>& pi) {
+PolicyIterationRun policy_iteration(const Mdp& mdp, double gamma, double theta, uint64_t max_sweeps,
+                                    std::vector<double>& v, std::vector<int64_t>& pi) {
   PolicyIterationRun run;
   for (;;) {
     // 2. Policy evaluation (warm-started from the previous policy's V).
@@ -36,7 +35,8 @@ PolicyIterationRun policy_iteration(const Mdp& mdp, double gamma, double theta,
 
 PolicyIteration::PolicyIteration(const sdk::Params& params, const sdk::Space& observation,
                                  const sdk::Space& action, const sdk::Host& host, uint64_t)
-    : PlanningAgent("policy_iteration", params, observation, action, host) {
+    : PlanningAgent("policy_iteration", PlanningConfig::schema.read(params, "policy_iteration"),
+                    observation, action, host) {
   const PolicyIterationRun run =
       policy_iteration(mdp_, params_.gamma, params_.tolerance, params_.max_iterations, v_, policy_);
   iterations_ = run.sweeps;

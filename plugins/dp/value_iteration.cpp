@@ -28,7 +28,8 @@ Sweeps value_iteration(const Mdp& mdp, double gamma, double theta, uint64_t max_
 
 ValueIteration::ValueIteration(const sdk::Params& params, const sdk::Space& observation,
                                const sdk::Space& action, const sdk::Host& host, uint64_t)
-    : PlanningAgent("value_iteration", params, observation, action, host) {
+    : PlanningAgent("value_iteration", PlanningConfig::schema.read(params, "value_iteration"),
+                    observation, action, host) {
   const Sweeps run =
       value_iteration(mdp_, params_.gamma, params_.tolerance, params_.max_iterations, v_);
   iterations_ = run.sweeps;

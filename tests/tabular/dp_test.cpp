@@ -1,14 +1,12 @@
 // Dynamic programming: closed forms, exact linear solves, exhaustive
 // optimality, convergence failures and errors.
-#include "support.hpp"
+#include <catch2/catch.hpp>
+#include <cmath>
 
 #include "policy_evaluation.hpp"
 #include "policy_iteration.hpp"
+#include "support.hpp"
 #include "value_iteration.hpp"
-
-#include <catch2/catch.hpp>
-
-#include <cmath>
 
 using namespace tabular_test;
 using rl::sdk::Space;
@@ -50,7 +48,8 @@ std::vector<double> solve_policy(const TabularMdp& mdp, const std::vector<int64_
 
 }  // namespace
 
-TEST_CASE("tabular: value iteration and policy iteration reach the closed-form V* of a slippery chain") {
+TEST_CASE(
+    "tabular: value iteration and policy iteration reach the closed-form V* of a slippery chain") {
   const double p = 0.7, gamma = 0.9;
   const TabularMdp mdp = chain(6, p);
   const auto expected = chain_values(6, p, gamma);
@@ -88,7 +87,8 @@ TEST_CASE("tabular: policy evaluation reproduces the chain's closed form, also a
   const TabularMdp mdp = chain(5, 0.6);
   const std::vector<int64_t> right = {1, 1, 1, 1, 0}, left = {0, 0, 0, 0, 0};
   auto eval = [&](const std::vector<int64_t>& policy, double gamma) {
-    return plan<rl::dp::PolicyEvaluation>(dp_params("policy_evaluation").ints("policy", policy).real("gamma", gamma), mdp);
+    return plan<rl::dp::PolicyEvaluation>(
+        dp_params("policy_evaluation").ints("policy", policy).real("gamma", gamma), mdp);
   };
   const auto expected = chain_values(5, 0.6, 0.95);
   const auto agent = eval(right, 0.95);
@@ -111,13 +111,16 @@ TEST_CASE("tabular: policy evaluation matches the exact solution of (I - gamma P
     rl::sdk::Rng rng(seed + 100);
     std::vector<int64_t> policy(8);
     for (auto& a : policy) a = static_cast<int64_t>(rng.below(3));
-    const auto agent = plan<rl::dp::PolicyEvaluation>(dp_params("policy_evaluation").ints("policy", policy).real("tolerance", 1e-13), mdp);
+    const auto agent = plan<rl::dp::PolicyEvaluation>(
+        dp_params("policy_evaluation").ints("policy", policy).real("tolerance", 1e-13), mdp);
     const auto exact = solve_policy(mdp, policy, 0.9);
     for (uint64_t s = 0; s < 8; ++s) CHECK(agent->v()[s] == Approx(exact[s]).margin(1e-10));
   }
 }
 
-TEST_CASE("tabular: policy iteration and value iteration agree with the best of all deterministic policies") {
+TEST_CASE(
+    "tabular: policy iteration and value iteration agree with the best of all deterministic "
+    "policies") {
   for (uint64_t seed : {1u, 2u, 7u}) {
     const TabularMdp mdp = random_mdp(6, 3, seed);
     const double gamma = 0.9;
@@ -142,7 +145,8 @@ TEST_CASE("tabular: policy iteration and value iteration agree with the best of 
   }
 }
 
-TEST_CASE("tabular: policy iteration stops on tied actions and reports the lowest index (S&B ex. 4.4)") {
+TEST_CASE(
+    "tabular: policy iteration stops on tied actions and reports the lowest index (S&B ex. 4.4)") {
   // chain(5, 0.8) with a third action identical to "right".
   TabularMdp mdp = chain(5, 0.8);
   MdpBuilder b(5, 3);
@@ -201,20 +205,20 @@ TEST_CASE("tabular: DP errors: no model, bad policy, box spaces, mismatched mode
                     Catch::Contains("3 entries") && Catch::Contains("4 states"));
   CHECK_THROWS_WITH(pe(dp_params("policy_evaluation").ints("policy", {1, 2, 1, 0})),
                     Catch::Contains("action 2 for state 1") && Catch::Contains("[0, 1]"));
-  CHECK_THROWS_WITH(pe(dp_params("policy_evaluation").ints("policy", {1, 1, 1, 0}).real("tolerance", 0.0)),
-                    Catch::Contains("tolerance = 0"));
+  CHECK_THROWS_WITH(
+      pe(dp_params("policy_evaluation").ints("policy", {1, 1, 1, 0}).real("tolerance", 0.0)),
+      Catch::Contains("'tolerance' = 0"));
 
   auto vi = dp_params("value_iteration");
-  CHECK_THROWS_WITH(
-      rl::dp::ValueIteration(vi.sdk(), Space::box(2, 0.0, 1.0), act, host.sdk(), 0),
-      Catch::Contains("value_iteration") && Catch::Contains("discrete observation space") &&
-          Catch::Contains("box of shape [2]"));
+  CHECK_THROWS_WITH(rl::dp::ValueIteration(vi.sdk(), Space::box(2, 0.0, 1.0), act, host.sdk(), 0),
+                    Catch::Contains("value_iteration") &&
+                        Catch::Contains("discrete observation space") &&
+                        Catch::Contains("box of shape [2]"));
   CHECK_THROWS_WITH(
       rl::dp::PolicyIteration(vi.sdk(), obs, Space::box(1, -1.0, 1.0), host.sdk(), 0),
       Catch::Contains("policy_iteration") && Catch::Contains("discrete action space"));
-  CHECK_THROWS_WITH(
-      rl::dp::ValueIteration(vi.sdk(), Space::discrete(5), act, host.sdk(), 0),
-      Catch::Contains("4 states") && Catch::Contains("discrete(5)"));
+  CHECK_THROWS_WITH(rl::dp::ValueIteration(vi.sdk(), Space::discrete(5), act, host.sdk(), 0),
+                    Catch::Contains("4 states") && Catch::Contains("discrete(5)"));
 
   // A model whose probabilities do not sum to 1.
   MdpBuilder bad(2, 1);
@@ -225,7 +229,8 @@ TEST_CASE("tabular: DP errors: no model, bad policy, box spaces, mismatched mode
       Catch::Contains("(s = 0, a = 0)") && Catch::Contains("sum to"));
 }
 
-TEST_CASE("tabular: DP checkpoints: save, load into another instance, save again gives the same bytes") {
+TEST_CASE(
+    "tabular: DP checkpoints: save, load into another instance, save again gives the same bytes") {
   const TabularMdp mdp = random_mdp(6, 3, 9);
   const TabularMdp other = random_mdp(6, 3, 10);
   auto a = plan<rl::dp::PolicyIteration>(dp_params("policy_iteration"), mdp);
@@ -249,7 +254,8 @@ TEST_CASE("tabular: FrozenLake 4x4: V*(start) = 14/17 at gamma = 1 and 0.5420 at
     const double expected = gamma == 1.0 ? 14.0 / 17.0 : 0.5420;
     const double margin = gamma == 1.0 ? 1e-8 : 5e-5;  // 0.5420 is given to 4 digits
     auto vi = plan<rl::dp::ValueIteration>(dp_params("value_iteration").real("gamma", gamma), mdp);
-    auto pi = plan<rl::dp::PolicyIteration>(dp_params("policy_iteration").real("gamma", gamma), mdp);
+    auto pi =
+        plan<rl::dp::PolicyIteration>(dp_params("policy_iteration").real("gamma", gamma), mdp);
     CHECK(vi->v()[0] == Approx(expected).margin(margin));
     CHECK(pi->v()[0] == Approx(expected).margin(margin));
     CHECK(vi->policy() == pi->policy());

@@ -3,6 +3,7 @@
 #include <support/schema_defaults.hpp>
 
 #include "monte_carlo.hpp"
+#include "planning_agent.hpp"
 #include "sarsa.hpp"
 
 TEST_CASE("td: the library exports its schema, and the host's defaults are the schema's") {
@@ -12,4 +13,10 @@ TEST_CASE("td: the library exports its schema, and the host's defaults are the s
 
 TEST_CASE("monte_carlo: the library exports its schema, and the host's defaults are the schema's") {
   rl::test::check_schema_defaults<rl::mc::Config::schema>("monte_carlo");
+}
+
+TEST_CASE("dp: the library exports its schemas, and the host's defaults are the schemas'") {
+  rl::test::check_schema_defaults<rl::dp::EvaluationConfig::schema>("policy_evaluation");
+  for (const char* id : {"policy_iteration", "value_iteration"})
+    rl::test::check_schema_defaults<rl::dp::PlanningConfig::schema>(id);
 }
