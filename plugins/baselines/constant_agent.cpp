@@ -3,11 +3,13 @@
 #include <algorithm>
 #include <string>
 
+#include "config.hpp"
+
 namespace rl::baselines {
 
-ConstantAgent::ConstantAgent(const sdk::Params& params, const sdk::Space&,
-                             const sdk::Space& action, const sdk::Host&, uint64_t)
-    : action_(params.reals("action")) {
+ConstantAgent::ConstantAgent(const sdk::Params& params, const sdk::Space&, const sdk::Space& action,
+                             const sdk::Host&, uint64_t)
+    : action_(ConstantConfig::schema.read(params, "constant").action) {
   if (action_.size() != action.size())
     throw sdk::invalid_argument("constant: 'action' has " + std::to_string(action_.size()) +
                                 " numbers; the action space needs " +
