@@ -3,9 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <rl/nn/gaussian.hpp>
+#include <rl/pg/layers.hpp>
 #include <string>
-
-#include "layers.hpp"
 
 namespace rl::pg {
 

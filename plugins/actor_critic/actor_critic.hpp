@@ -33,14 +33,14 @@
 #pragma once
 
 #include <optional>
+#include <rl/pg/stochastic_policy.hpp>
+#include <rl/pg/value_function.hpp>
 #include <rl/sdk.hpp>
 #include <string>
 #include <vector>
 
 #include "deterministic_policy.hpp"
 #include "q_function.hpp"
-#include "stochastic_policy.hpp"
-#include "value_function.hpp"
 
 namespace rl::pg {
 

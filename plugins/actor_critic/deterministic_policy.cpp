@@ -1,9 +1,8 @@
 #include "deterministic_policy.hpp"
 
 #include <cmath>
+#include <rl/pg/layers.hpp>
 #include <string>
-
-#include "layers.hpp"
 
 namespace rl::pg {
 

@@ -6,11 +6,10 @@
 
 #include <rl/nn/adam.hpp>
 #include <rl/nn/mlp.hpp>
+#include <rl/pg/optimizer.hpp>
 #include <rl/sdk.hpp>
 #include <span>
 #include <vector>
-
-#include "optimizer.hpp"
 
 namespace rl::pg {
 

@@ -1,6 +1,6 @@
 #include "q_function.hpp"
 
-#include "layers.hpp"
+#include <rl/pg/layers.hpp>
 
 namespace rl::pg {
 

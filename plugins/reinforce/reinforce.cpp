@@ -1,10 +1,8 @@
 #include "reinforce.hpp"
 
-#include "layers.hpp"
-
-#include <rl/nn/returns.hpp>
-
 #include <cmath>
+#include <rl/nn/returns.hpp>
+#include <rl/pg/layers.hpp>
 #include <string>
 
 namespace rl::pg {

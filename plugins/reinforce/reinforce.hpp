@@ -11,13 +11,11 @@
 // After a truncation G is bootstrapped with v̂(S_T) when there is a baseline.
 #pragma once
 
-#include "stochastic_policy.hpp"
-#include "value_function.hpp"
-
-#include <rl/sdk.hpp>
-
 #include <memory>
 #include <optional>
+#include <rl/pg/stochastic_policy.hpp>
+#include <rl/pg/value_function.hpp>
+#include <rl/sdk.hpp>
 #include <string>
 #include <vector>
 
@@ -30,7 +28,7 @@ struct ReinforceConfig {
   double baseline_lr = 1e-3;  // α_w
   double gamma = 0.99;
   bool baseline = false;
-  double entropy_coef = 0.0;  // β: bonus β H(π(·|S_t)) added to the objective
+  double entropy_coef = 0.0;       // β: bonus β H(π(·|S_t)) added to the objective
   bool normalize_returns = false;  // standardise δ over the episode before the step
   bool discount_gradient = false;  // keep S&B's γ^t factor
   double log_std_init = 0.0;       // box actions: the Gaussian's initial log σ

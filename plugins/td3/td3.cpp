@@ -10,13 +10,6 @@ namespace {
 
 using nn::Index;
 
-std::vector<int> layer_sizes(Index inputs, const std::vector<int>& hidden, Index outputs) {
-  std::vector<int> sizes = {static_cast<int>(inputs)};
-  sizes.insert(sizes.end(), hidden.begin(), hidden.end());
-  sizes.push_back(static_cast<int>(outputs));
-  return sizes;
-}
-
 const sdk::Space& require_box(const sdk::Space& space, const char* what) {
   if (!space.is_box())
     throw sdk::invalid_argument(std::string("td3: the ") + what +
@@ -41,9 +34,11 @@ Td3::Td3(const Config& config, const sdk::Space& observation, const sdk::Space& 
   high_d_ = action.high();
   for (Index i = 0; i < act_size_; ++i)
     if (!std::isfinite(low_d_[i]) || !std::isfinite(high_d_[i]) || !(low_d_[i] < high_d_[i]))
-      throw sdk::invalid_argument("td3: the action box must be bounded with low < high in every "
-                                  "dimension (dimension " + std::to_string(i) + " is [" +
-                                  std::to_string(low_d_[i]) + ", " + std::to_string(high_d_[i]) + "])");
+      throw sdk::invalid_argument(
+          "td3: the action box must be bounded with low < high in every "
+          "dimension (dimension " +
+          std::to_string(i) + " is [" + std::to_string(low_d_[i]) + ", " +
+          std::to_string(high_d_[i]) + "])");
   low_ = Eigen::Map<const Eigen::VectorXd>(low_d_.data(), act_size_).cast<T>();
   high_ = Eigen::Map<const Eigen::VectorXd>(high_d_.data(), act_size_).cast<T>();
   centre_ = (low_ + high_) / T(2);
@@ -51,9 +46,9 @@ Td3::Td3(const Config& config, const sdk::Space& observation, const sdk::Space& 
 
   using nn::Activation;
   const auto& h = config_.hidden;
-  actor_ = nn::Mlp<T>(layer_sizes(obs_size_, h, act_size_), Activation::relu, Activation::tanh);
-  critic1_ = nn::Mlp<T>(layer_sizes(obs_size_ + act_size_, h, 1), Activation::relu,
-                        Activation::identity);
+  const int obs = static_cast<int>(obs_size_), act = static_cast<int>(act_size_);
+  actor_ = nn::Mlp<T>(nn::layer_sizes(obs, h, act), Activation::relu, Activation::tanh);
+  critic1_ = nn::Mlp<T>(nn::layer_sizes(obs + act, h, 1), Activation::relu, Activation::identity);
   critic2_ = critic1_;
   // PyTorch's nn.Linear default, as in the authors' code.
   actor_.initialize(rng_, nn::Init::fan_in_uniform);
@@ -128,15 +123,18 @@ void Td3::update_critics() {
         const double h = static_cast<double>(half_(i));
         const double eps = std::clamp(rng_.normal(0.0, config_.policy_noise * h),
                                       -config_.noise_clip * h, config_.noise_clip * h);
-        next_action_(i, j) = std::clamp(next_action_(i, j) + static_cast<T>(eps), low_(i), high_(i));
+        next_action_(i, j) =
+            std::clamp(next_action_(i, j) + static_cast<T>(eps), low_(i), high_(i));
       }
 
   // y = r + γ (1 − terminated) min_i Q_θi'(s', ã)  (clipped double-Q, eq. 10).
   next_critic_input_.topRows(obs_size_) = batch_.next_observations;
   next_critic_input_.bottomRows(act_size_) = next_action_;
   min_next_q_ = critic1_target_.forward(next_critic_input_);
-  if (!config_.ddpg) min_next_q_ = min_next_q_.cwiseMin(critic2_target_.forward(next_critic_input_));
-  y_ = batch_.rewards + gamma * (T(1) - batch_.terminated.array()).matrix().cwiseProduct(min_next_q_);
+  if (!config_.ddpg)
+    min_next_q_ = min_next_q_.cwiseMin(critic2_target_.forward(next_critic_input_));
+  y_ = batch_.rewards +
+       gamma * (T(1) - batch_.terminated.array()).matrix().cwiseProduct(min_next_q_);
 
   // θi ← θi − α ∇ N⁻¹ Σ (Q_θi(s, a) − y)²; dL/dQ = 2 (Q − y)/N.
   critic_input_.topRows(obs_size_) = batch_.observations;
@@ -194,8 +192,8 @@ void Td3::save(sdk::ByteWriter& out) const {
   out.pod(updates_);
   out.pod(critic_loss_);
   out.pod(actor_loss_);
-  for (const auto* net : {&actor_, &actor_target_, &critic1_, &critic1_target_, &critic2_,
-                          &critic2_target_})
+  for (const auto* net :
+       {&actor_, &actor_target_, &critic1_, &critic1_target_, &critic2_, &critic2_target_})
     net->save(out);
   actor_adam_.save(out);
   critic1_adam_.save(out);
@@ -210,8 +208,8 @@ void Td3::load(sdk::ByteReader& in) {
   in.pod(updates_);
   in.pod(critic_loss_);
   in.pod(actor_loss_);
-  for (auto* net : {&actor_, &actor_target_, &critic1_, &critic1_target_, &critic2_,
-                    &critic2_target_})
+  for (auto* net :
+       {&actor_, &actor_target_, &critic1_, &critic1_target_, &critic2_, &critic2_target_})
     net->load(in);
   actor_adam_.load(in);
   critic1_adam_.load(in);

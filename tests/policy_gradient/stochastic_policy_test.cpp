@@ -1,12 +1,11 @@
 // The policy's surrogate-loss gradient against central finite differences,
 // its action choice, and its samples.
-#include "stochastic_policy.hpp"
-
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <rl/nn/categorical.hpp>
 #include <rl/nn/gaussian.hpp>
+#include <rl/pg/stochastic_policy.hpp>
 #include <vector>
 
 using rl::pg::Mat;

@@ -20,10 +20,17 @@
 #include <rl/nn/types.hpp>
 #include <rl/sdk/random.hpp>
 #include <rl/sdk/serialize.hpp>
-
 #include <vector>
 
 namespace rl::nn {
+
+// {inputs, hidden..., outputs}: the `sizes` of an Mlp with these hidden layer widths.
+inline std::vector<int> layer_sizes(int inputs, const std::vector<int>& hidden, int outputs) {
+  std::vector<int> sizes{inputs};
+  sizes.insert(sizes.end(), hidden.begin(), hidden.end());
+  sizes.push_back(outputs);
+  return sizes;
+}
 
 template <class T>
 class Mlp {

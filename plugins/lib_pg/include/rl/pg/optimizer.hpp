@@ -5,7 +5,6 @@
 
 #include <rl/nn/adam.hpp>
 #include <rl/sdk.hpp>
-
 #include <string>
 
 namespace rl::pg {

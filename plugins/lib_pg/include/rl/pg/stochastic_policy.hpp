@@ -6,12 +6,10 @@
 // environment; log π is evaluated at the unclipped u.
 #pragma once
 
-#include "optimizer.hpp"
-
 #include <rl/nn/adam.hpp>
 #include <rl/nn/mlp.hpp>
+#include <rl/pg/optimizer.hpp>
 #include <rl/sdk.hpp>
-
 #include <span>
 #include <vector>
 
@@ -32,8 +30,8 @@ class StochasticPolicy {
   // size; `log_std_init` the starting log σ of a box policy (ignored for
   // discrete actions). Weights are drawn from `rng`.
   StochasticPolicy(const sdk::Space& observation, const sdk::Space& action,
-                   const std::vector<int>& hidden, nn::Activation activation, double lr, StepRule rule,
-                   double log_std_init, sdk::Rng& rng);
+                   const std::vector<int>& hidden, nn::Activation activation, double lr,
+                   StepRule rule, double log_std_init, sdk::Rng& rng);
 
   bool discrete() const { return discrete_; }
   int observation_size() const { return net_.inputs(); }
@@ -43,8 +41,8 @@ class StochasticPolicy {
   // Chooses an action for one observation: a sample when `explore`, else the
   // most probable action (discrete) or the mean (box). `raw` receives what
   // log π is evaluated at (index or unclipped u), `action` the env's action.
-  void act(std::span<const double> observation, bool explore, sdk::Rng& rng,
-           std::span<double> raw, std::span<double> action);
+  void act(std::span<const double> observation, bool explore, sdk::Rng& rng, std::span<double> raw,
+           std::span<double> action);
 
   // π(·|s) of one observation (discrete only), valid until the next call.
   const Vec& probabilities(std::span<const double> observation);

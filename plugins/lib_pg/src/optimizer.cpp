@@ -1,4 +1,4 @@
-#include "optimizer.hpp"
+#include <rl/pg/optimizer.hpp>
 
 namespace rl::pg {
 

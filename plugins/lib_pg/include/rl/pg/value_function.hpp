@@ -4,12 +4,10 @@
 // baseline, TD targets for the actor-critic).
 #pragma once
 
-#include "optimizer.hpp"
-
 #include <rl/nn/adam.hpp>
 #include <rl/nn/mlp.hpp>
+#include <rl/pg/optimizer.hpp>
 #include <rl/sdk.hpp>
-
 #include <span>
 #include <vector>
 
@@ -17,8 +15,8 @@ namespace rl::pg {
 
 class ValueFunction {
  public:
-  ValueFunction(int inputs, const std::vector<int>& hidden, nn::Activation activation, double lr, StepRule rule,
-                sdk::Rng& rng);
+  ValueFunction(int inputs, const std::vector<int>& hidden, nn::Activation activation, double lr,
+                StepRule rule, sdk::Rng& rng);
 
   // v̂(s) of one observation.
   double value(std::span<const double> observation);

@@ -1,7 +1,5 @@
-#include "value_function.hpp"
-
-#include "layers.hpp"
-
+#include <rl/pg/layers.hpp>
+#include <rl/pg/value_function.hpp>
 #include <string>
 
 namespace rl::pg {

@@ -1,17 +1,8 @@
-#include "layers.hpp"
-
+#include <rl/pg/layers.hpp>
 #include <rl/sdk/error.hpp>
-
 #include <string>
 
 namespace rl::pg {
-
-std::vector<int> layer_sizes(int inputs, const std::vector<int>& hidden, int outputs) {
-  std::vector<int> sizes{inputs};
-  sizes.insert(sizes.end(), hidden.begin(), hidden.end());
-  sizes.push_back(outputs);
-  return sizes;
-}
 
 std::vector<int> hidden_widths(const std::vector<int64_t>& hidden, const char* agent) {
   std::vector<int> widths;

@@ -1,12 +1,9 @@
-#include "stochastic_policy.hpp"
-
-#include "layers.hpp"
-
+#include <cmath>
 #include <rl/nn/categorical.hpp>
 #include <rl/nn/gaussian.hpp>
 #include <rl/nn/serialize.hpp>
-
-#include <cmath>
+#include <rl/pg/layers.hpp>
+#include <rl/pg/stochastic_policy.hpp>
 #include <string>
 
 namespace rl::pg {
@@ -42,8 +39,8 @@ void StochasticPolicy::act(std::span<const double> observation, bool explore, sd
                            std::span<double> raw, std::span<double> action) {
   if (discrete_) {
     const Vec& pi = probabilities(observation);
-    const int64_t a = explore ? nn::categorical::sample<double>(pi, rng)
-                              : nn::categorical::greedy<double>(pi);
+    const int64_t a =
+        explore ? nn::categorical::sample<double>(pi, rng) : nn::categorical::greedy<double>(pi);
     raw[0] = action[0] = static_cast<double>(a);
     return;
   }
@@ -70,9 +67,11 @@ PolicyStepStats StochasticPolicy::update(const nn::MatrixIn<double>& states,
     probs_.resize(z.rows(), n);
     nn::categorical::softmax<double>(z, probs_);
     indices_.resize(static_cast<size_t>(n));
-    for (nn::Index j = 0; j < n; ++j) indices_[static_cast<size_t>(j)] = static_cast<int64_t>(raw(0, j));
+    for (nn::Index j = 0; j < n; ++j)
+      indices_[static_cast<size_t>(j)] = static_cast<int64_t>(raw(0, j));
     nn::categorical::log_prob<double>(z, indices_, row_);
-    for (nn::Index j = 0; j < n; ++j) stats.loss -= inv_n * weights[static_cast<size_t>(j)] * row_(j);
+    for (nn::Index j = 0; j < n; ++j)
+      stats.loss -= inv_n * weights[static_cast<size_t>(j)] * row_(j);
     // ∂L/∂z_j = −(w_j/n) (onehot(a_j) − π_j) − (β/n) ∂H_j/∂z_j
     dz_.resize(z.rows(), n);
     nn::categorical::log_prob_gradient<double>(probs_, indices_, dz_);
@@ -87,7 +86,8 @@ PolicyStepStats StochasticPolicy::update(const nn::MatrixIn<double>& states,
   } else {
     const Mat log_std = log_std_.replicate(1, n);
     nn::gaussian::log_prob<double>(raw, z, log_std, row_);
-    for (nn::Index j = 0; j < n; ++j) stats.loss -= inv_n * weights[static_cast<size_t>(j)] * row_(j);
+    for (nn::Index j = 0; j < n; ++j)
+      stats.loss -= inv_n * weights[static_cast<size_t>(j)] * row_(j);
     dz_.resize(z.rows(), n);
     grad_part_.resize(z.rows(), n);
     nn::gaussian::log_prob_gradient<double>(raw, z, log_std, dz_, grad_part_);
