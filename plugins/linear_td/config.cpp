@@ -75,8 +75,12 @@ Config parse_config(const sdk::Params& params, const sdk::Host& host) {
 
   c.epsilon.epsilon = params.real("epsilon");
   c.epsilon.epsilon_min = params.real("epsilon_min");
-  c.epsilon.kind = parse_epsilon_schedule(params.string("epsilon_schedule"));
   const std::string schedule = params.string("epsilon_schedule");
+  // linear_td's own wording of the refusal (rl::tabular's differs).
+  if (schedule != "constant" && schedule != "linear" && schedule != "exponential")
+    throw sdk::invalid_argument("epsilon_schedule = '" + schedule +
+                                "'; allowed: \"constant\", \"linear\", \"exponential\"");
+  c.epsilon.kind = tabular::parse_epsilon_schedule(schedule);
   if (c.epsilon.kind != EpsilonScheduleKind::Constant) {
     if (!params.has("epsilon_decay"))
       throw sdk::invalid_argument("linear_td: epsilon_schedule = '" + schedule +
