@@ -8,10 +8,10 @@
 // casts observations to float32; here observations are the float64 state.
 #pragma once
 
-#include <rl/sdk.hpp>
-
 #include <array>
 #include <cstdint>
+#include <numbers>
+#include <rl/sdk.hpp>
 #include <span>
 #include <string>
 #include <vector>
@@ -28,7 +28,7 @@ struct Constants {
   static constexpr double polemass_length = masspole * length;
   static constexpr double force_mag = 10.0;
   static constexpr double tau = 0.02;  // seconds between state updates
-  static constexpr double theta_threshold = 12.0 * 2.0 * 3.14159265358979323846 / 360.0;
+  static constexpr double theta_threshold = 12.0 * 2.0 * std::numbers::pi / 360.0;
   static constexpr double x_threshold = 2.4;
 };
 

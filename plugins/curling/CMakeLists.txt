@@ -1,4 +1,4 @@
-# The curling environment (issue 3). The logic is the static library
+# The curling environment. The logic is the static library
 # rl_curling_core (used by tests and the benchmark); plugin.cpp exports it.
 find_package(box2d REQUIRED)
 find_package(PkgConfig REQUIRED)

@@ -1,4 +1,4 @@
-// Exports the environment `curling` (issue 3): one throw per episode on a
+// Exports the environment `curling`: one throw per episode on a
 // curling sheet, simulated by Box2D 2.4 or ODE 0.16.
 #include "curling_env.hpp"
 

@@ -1,4 +1,4 @@
-# The `driving` environment: lane keeping on a circular road (issue 4).
+# The `driving` environment: lane keeping on a circular road.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 

@@ -1,4 +1,4 @@
-# The `lqr` baseline agent for the `driving` environment (issue 4).
+# The `lqr` baseline agent for the `driving` environment.
 add_library(rl_lqr_core STATIC riccati.cpp lqr_controller.cpp lqr_agent.cpp)
 target_include_directories(rl_lqr_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rl_lqr_core PUBLIC rl_vehicle rl::plugin_api)

@@ -1,6 +1,8 @@
 // The parameter schema shared by the tabular control agents, as a list of
 // rl_param_spec_t initialisers; `step_size_default` is a TOML string literal.
-// Names and defaults are the ones users type (issue 2, "Names users will type").
+// Names and defaults are written as users type them in a scenario: names are
+// the book's symbols spelled out in lower_snake_case (alpha, gamma, epsilon),
+// choices are lower-case words, defaults are TOML literals.
 #pragma once
 
 #include <rl/plugin.h>
