@@ -1,5 +1,11 @@
+# The host, one folder per library:
+#   src/          rl_host: loader, registry, scenarios, parameters, runner, results
+#   conformance/  rl_conformance: the checker behind `rlhost check`
+#   isolation/    rl_isolation: agents in a sandboxed worker (and the rlworker program)
+#   grade/        rl_grade: `rlhost grade`
+#   cli/          the rlhost program
 add_subdirectory(src)
-# Out-of-process plugins (sandboxed worker), when present.
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/isolation/CMakeLists.txt)
-  add_subdirectory(isolation)
-endif()
+add_subdirectory(conformance)
+add_subdirectory(isolation)
+add_subdirectory(grade)
+add_subdirectory(cli)

@@ -7,7 +7,7 @@
 #include <benchmark/benchmark.h>
 
 #include <memory>
-#include <rl/host/isolated_source.hpp>
+#include <rl/isolation/isolated_source.hpp>
 #include <rl/host/registry.hpp>
 #include <rl/host/runner.hpp>
 #include <rl/host/scenario.hpp>
@@ -27,7 +27,7 @@ void BM_HostQLearning(benchmark::State& state) {
     s.agent.plugin = std::string(RL_PLUGIN_DIR) + "/librl_td.so";
     s.agent.id = "q_learning";
     options.agent_source =
-        std::make_shared<rl::host::IsolatedAgents>(registry.search_path(), rl::isolation::Limits{},
+        std::make_shared<rl::isolation::IsolatedAgents>(registry.search_path(), rl::isolation::Limits{},
                                                    std::string(RL_BUILD_DIR) + "/bin/rlworker");
   }
   int64_t steps = 0;

@@ -1,11 +1,14 @@
 find_package(tomlplusplus 3 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 
-# The host as a library (loader, registry, scenarios, runner, results), so
-# that tests and benchmarks can use it without the CLI.
+# The host as a library (loader, registry, scenarios, parameters, runner,
+# results), so that tests and benchmarks can use it without the CLI. Its
+# public headers are in host/include/rl/host/; the headers in this folder are
+# private.
 add_library(rl_host STATIC
   checkpoint.cpp
-  instances.cpp
+  handles.cpp
+  host_services.cpp
   multi_seed.cpp
   params.cpp
   plugin_library.cpp
@@ -14,35 +17,18 @@ add_library(rl_host STATIC
   results.cpp
   runner.cpp
   scenario.cpp
-  suggest.cpp
-  check/agent_checks.cpp
-  check/agent_script.cpp
-  check/check_library.cpp
-  check/descriptor_checks.cpp
-  check/elf_symbols.cpp
-  check/env_checks.cpp
-  check/env_context.cpp
-  check/env_extension_checks.cpp
-  check/env_pool.cpp
-  check/env_runner.cpp
-  check/report.cpp
-  check/support.cpp)
+  spaces.cpp
+  status.cpp
+  suggest.cpp)
 add_library(rl::host ALIAS rl_host)
 target_include_directories(rl_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/../include)
 target_compile_definitions(rl_host PRIVATE RL_PLUGIN_DIR_FROM_BIN="../${RL_INSTALL_PLUGIN_DIR}")
 target_link_libraries(rl_host PUBLIC rl::plugin_api tomlplusplus::tomlplusplus
                       PRIVATE nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
 
-# Isolated agents and rlhost grade (links the isolation library).
-add_subdirectory(grade)
-
-add_executable(rlhost
-  cli/main.cpp
-  cli/args.cpp
-  cli/cmd_run.cpp
-  cli/cmd_list.cpp
-  cli/cmd_describe.cpp
-  cli/cmd_check.cpp
-  cli/cmd_grade.cpp)
-target_link_libraries(rlhost PRIVATE rl_host rl_grade)
-install(TARGETS rlhost RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# The private helpers of this folder (suggest.hpp, streams.hpp), for the
+# host's other libraries and the host's unit tests; not an API.
+add_library(rl_host_internal INTERFACE)
+add_library(rl::host_internal ALIAS rl_host_internal)
+target_include_directories(rl_host_internal INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(rl_host_internal INTERFACE rl_host)

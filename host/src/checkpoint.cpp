@@ -4,9 +4,9 @@
 #include <nlohmann/json.hpp>
 #include <rl/host/checkpoint.hpp>
 #include <rl/host/errors.hpp>
-#include <rl/host/instances.hpp>
+#include <rl/host/status.hpp>
 #include <rl/host/results.hpp>
-#include <rl/host/streams.hpp>
+#include "streams.hpp"
 
 namespace fs = std::filesystem;
 
@@ -165,7 +165,7 @@ std::string save_agent_state(const rl_agent_t* agent, const std::string& who) {
   std::string bytes;
   StringOut out(bytes);
   rl_error_t err{};
-  check_status(ext->save(agent, &out.c, &err), err, who, "save state");
+  require_ok(ext->save(agent, &out.c, &err), err, who, "save state");
   return bytes;
 }
 
@@ -176,7 +176,7 @@ void load_agent_state(const rl_agent_t* agent, const std::string& bytes, const s
                            ")");
   StringIn in(bytes);
   rl_error_t err{};
-  check_status(ext->load(agent, &in.c, &err), err, who, "load state");
+  require_ok(ext->load(agent, &in.c, &err), err, who, "load state");
 }
 
 void write_invocation(const std::string& dir, const RunInvocation& inv) {

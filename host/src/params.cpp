@@ -1,6 +1,6 @@
 #include <rl/host/errors.hpp>
 #include <rl/host/params.hpp>
-#include <rl/host/suggest.hpp>
+#include "suggest.hpp"
 
 #include <cmath>
 #include <cstring>

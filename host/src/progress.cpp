@@ -1,4 +1,4 @@
-#include <rl/host/progress.hpp>
+#include "progress.hpp"
 
 #include <algorithm>
 #include <cstdio>

@@ -5,14 +5,17 @@
 #include <rl/host/agent_source.hpp>
 #include <rl/host/checkpoint.hpp>
 #include <rl/host/errors.hpp>
-#include <rl/host/instances.hpp>
+#include <rl/host/status.hpp>
+#include <rl/host/handles.hpp>
+#include <rl/host/host_services.hpp>
+#include <rl/host/spaces.hpp>
 #include <rl/host/params.hpp>
-#include <rl/host/progress.hpp>
+#include "progress.hpp"
 #include <rl/host/results.hpp>
 #include <rl/host/runner.hpp>
 #include <rl/host/seeds.hpp>
-#include <rl/host/streams.hpp>
-#include <rl/host/suggest.hpp>
+#include "streams.hpp"
+#include "suggest.hpp"
 #include <sstream>
 
 namespace rl::host {
@@ -45,7 +48,7 @@ std::vector<rl_metric_t> read_metrics(const rl_env_t* env, const std::string& na
     out.resize(count);
     st = env->episode_metrics(env, out.data(), out.size(), &count, &err);
   }
-  check_status(st, err, name, "episode_metrics");
+  require_ok(st, err, name, "episode_metrics");
   out.resize(count);
   return out;
 }
@@ -113,9 +116,9 @@ class Episodes {
     rl_error_t err{};
     const uint64_t reset_seed =
         derive(seed_, training ? "train" : "eval", static_cast<uint64_t>(index));
-    check_status(env_->reset(env_, reset_seed, obs_.data(), obs_.size(), &err), err, env_name_,
+    require_ok(env_->reset(env_, reset_seed, obs_.data(), obs_.size(), &err), err, env_name_,
                  "reset");
-    check_status(agent_->begin_episode(agent_, training, &err), err, agent_name_, "begin_episode");
+    require_ok(agent_->begin_episode(agent_, training, &err), err, agent_name_, "begin_episode");
 
     EpisodeRecord rec{training, index, 0, 0.0, {}};
     const int64_t limit = step_budget >= 0 ? std::min(max_steps, step_budget) : max_steps;
@@ -130,7 +133,7 @@ class Episodes {
       reason = RL_EPISODE_TRUNCATED;
     else if (step_budget >= 0 && rec.steps >= step_budget && step_budget < max_steps)
       reason = RL_EPISODE_ABORTED;
-    check_status(agent_->end_episode(agent_, reason, &err), err, agent_name_, "end_episode");
+    require_ok(agent_->end_episode(agent_, reason, &err), err, agent_name_, "end_episode");
     return rec;
   }
 
@@ -172,14 +175,14 @@ class Episodes {
       t_.observation_length = e.obs_.size();
     }
     void act(bool explore, rl_error_t& err) {
-      check_status(e_.agent_->act(e_.agent_, obs_, t_.observation_length, explore, action_,
+      require_ok(e_.agent_->act(e_.agent_, obs_, t_.observation_length, explore, action_,
                                   t_.action_length, &err),
                    err, e_.agent_name_, "act");
     }
     bool action_in_space() const { return space_contains(e_.act_space_, action_); }
     std::string action_text() const { return value_text(e_.act_space_, action_); }
     void step(rl_step_result_t& r, rl_error_t& err) {
-      check_status(e_.env_->step(e_.env_, action_, t_.action_length, next_, t_.observation_length,
+      require_ok(e_.env_->step(e_.env_, action_, t_.action_length, next_, t_.observation_length,
                                  &r, &err),
                    err, e_.env_name_, "step");
     }
@@ -188,7 +191,7 @@ class Episodes {
       t_.next_observation = next_;
       t_.terminated = r.terminated;
       t_.truncated = truncated;
-      check_status(e_.agent_->observe(e_.agent_, &t_, &err), err, e_.agent_name_, "observe");
+      require_ok(e_.agent_->observe(e_.agent_, &t_, &err), err, e_.agent_name_, "observe");
     }
     void advance() { std::swap(obs_, next_); }
 
@@ -204,20 +207,20 @@ class Episodes {
    public:
     DiscreteCalls(Episodes& e, uint64_t state) : e_(e), state_(state) {}
     void act(bool explore, rl_error_t& err) {
-      check_status(e_.discrete_agent_->act(e_.agent_, state_, explore, &action_, &err), err,
+      require_ok(e_.discrete_agent_->act(e_.agent_, state_, explore, &action_, &err), err,
                    e_.agent_name_, "act");
     }
     bool action_in_space() const { return action_ < e_.act_space_.n; }
     std::string action_text() const { return std::to_string(action_); }
     void step(rl_step_result_t& r, rl_error_t& err) {
-      check_status(e_.discrete_env_->step(e_.env_, action_, &next_, &r, &err), err, e_.env_name_,
+      require_ok(e_.discrete_env_->step(e_.env_, action_, &next_, &r, &err), err, e_.env_name_,
                    "step");
       if (next_ >= e_.obs_space_.n) [[unlikely]]
         e_.invalid_state(std::to_string(next_), "step");
     }
     void observe(const rl_step_result_t& r, bool truncated, rl_error_t& err) {
       const rl_discrete_transition_t t{action_, r.reward, next_, r.terminated, truncated, {}};
-      check_status(e_.discrete_agent_->observe(e_.agent_, &t, &err), err, e_.agent_name_,
+      require_ok(e_.discrete_agent_->observe(e_.agent_, &t, &err), err, e_.agent_name_,
                    "observe");
     }
     void advance() { state_ = next_; }
@@ -267,7 +270,7 @@ void read_agent_metrics(const rl_agent_t* agent, const std::string& name, RunRes
     m.resize(count);
     st = ext->metrics(agent, m.data(), m.size(), &count, &err);
   }
-  check_status(st, err, name, "training metrics");
+  require_ok(st, err, name, "training metrics");
   for (size_t i = 0; i < count; ++i) out.agent_metrics.emplace_back(m[i].name, m[i].value);
 }
 
@@ -279,11 +282,11 @@ void read_tabular_values(const rl_agent_t* agent, const std::string& name, RunRe
   if (ext == nullptr) return;
   rl_error_t err{};
   uint64_t n = 0;
-  check_status(ext->states(agent, &n, &err), err, name, "tabular values: states");
+  require_ok(ext->states(agent, &n, &err), err, name, "tabular values: states");
   std::vector<double> v(n);
   std::vector<int64_t> a(n);
-  check_status(ext->values(agent, v.data(), v.size(), &err), err, name, "tabular values");
-  check_status(ext->greedy_actions(agent, a.data(), a.size(), &err), err, name, "greedy actions");
+  require_ok(ext->values(agent, v.data(), v.size(), &err), err, name, "tabular values");
+  require_ok(ext->greedy_actions(agent, a.data(), a.size(), &err), err, name, "greedy actions");
   out.values = std::move(v);
   out.policy = std::move(a);
 }
@@ -297,7 +300,7 @@ std::string render_png(const rl_env_t* env, const std::string& name) {
   std::string bytes;
   StringOut out(bytes);
   rl_error_t err{};
-  check_status(ext->render(env, &out.c, &err), err, name, "render_png");
+  require_ok(ext->render(env, &out.c, &err), err, name, "render_png");
   return bytes;
 }
 
@@ -351,9 +354,9 @@ RunResult run_scenario(const Scenario& s, Registry& registry, const RunOptions& 
   EnvHandle env = create_env(env_ref, env_params, env_host);
   rl_space_t obs_space{}, act_space{};
   rl_error_t err{};
-  check_status(env->observation_space(env.get(), &obs_space, &err), err, env_name,
+  require_ok(env->observation_space(env.get(), &obs_space, &err), err, env_name,
                "observation_space");
-  check_status(env->action_space(env.get(), &act_space, &err), err, env_name, "action_space");
+  require_ok(env->action_space(env.get(), &act_space, &err), err, env_name, "action_space");
   validate_space(obs_space, env_name, "observation");
   validate_space(act_space, env_name, "action");
   out.observation_space = describe_space(obs_space);

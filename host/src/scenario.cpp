@@ -1,7 +1,7 @@
 #include <rl/host/errors.hpp>
 #include <rl/host/params.hpp>
 #include <rl/host/scenario.hpp>
-#include <rl/host/suggest.hpp>
+#include "suggest.hpp"
 
 #include <filesystem>
 #include <sstream>

@@ -1,4 +1,4 @@
-#include <rl/host/suggest.hpp>
+#include "suggest.hpp"
 
 #include <algorithm>
 #include <numeric>

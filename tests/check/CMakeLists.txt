@@ -36,7 +36,7 @@ list(APPEND rl_check_c_flaws rl_check_act_before_begin rl_check_extra_symbol)
 
 rl_add_test(test_check
   SOURCES check_cli_test.cpp check_unit_test.cpp
-  LIBRARIES rl::host
+  LIBRARIES rl::host rl::conformance
   DEPENDS rlhost rl_gridworld rl_baselines rl_c_random
           rl_check_rand_reset rl_check_obs_outside rl_check_bad_model ${rl_check_c_flaws}
           rl_check_bad_schema rl_check_out_of_space rl_check_shared_counter

@@ -11,6 +11,6 @@ set_target_properties(rl_test_no_entry PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMA
 
 rl_add_test(test_host
   SOURCES host_errors_test.cpp host_unit_test.cpp determinism_test.cpp run_helpers.cpp
-  LIBRARIES rl::host
+  LIBRARIES rl::host rl::host_internal
   DEPENDS rlhost rl_test_abi_mismatch rl_test_bad_action rl_test_bad_discrete_action
           rl_test_bad_state rl_test_no_entry rl_td rl_gridworld rl_baselines rl_c_random)

@@ -1,10 +1,10 @@
 // The host's building blocks: suggestions, overrides, parameter checking.
 #include <rl/host/errors.hpp>
-#include <rl/host/instances.hpp>
+#include <rl/host/spaces.hpp>
 #include <rl/host/params.hpp>
 #include <rl/host/scenario.hpp>
 #include <rl/host/seeds.hpp>
-#include <rl/host/suggest.hpp>
+#include "suggest.hpp"
 
 #include <catch2/catch.hpp>
 

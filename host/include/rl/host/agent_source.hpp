@@ -3,14 +3,15 @@
 // The default loads the agent's library into this process through the
 // registry (fast, for trusted code). rlhost run --isolate, [run] isolation =
 // "process" and rlhost grade use an isolated source instead
-// (rl/host/isolated_source.hpp): the library is inspected and run in a
+// (rl/isolation/isolated_source.hpp): the library is inspected and run in a
 // sandboxed worker and never dlopened by the host.
 #pragma once
 
 #include <rl/plugin.h>
 
 #include <cstdint>
-#include <rl/host/instances.hpp>
+#include <rl/host/handles.hpp>
+#include <rl/host/host_services.hpp>
 #include <rl/host/params.hpp>
 #include <rl/host/registry.hpp>
 #include <string>

@@ -42,7 +42,7 @@ struct Scenario {
   int64_t eval_max_steps = 1000;
   std::vector<Expectation> expect;
   // [run] isolation = "process": the agent runs in a sandboxed worker
-  // (rl/host/isolated_source.hpp); "none" (the default) loads it here.
+  // (rl/isolation/isolated_source.hpp); "none" (the default) loads it here.
   bool isolate_agent = false;
   toml::table root;  // the whole (overridden) file; owns what the pointers see
 };

@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <rl/host/checkpoint.hpp>
 #include <rl/host/errors.hpp>
-#include <rl/host/isolated_source.hpp>
+#include <rl/isolation/isolated_source.hpp>
 #include <rl/host/multi_seed.hpp>
 #include <rl/host/results.hpp>
 #include <rl/host/runner.hpp>
@@ -231,7 +231,7 @@ int cmd_run(Args& args, const Globals& globals) {
   host::Registry registry(globals.plugin_path);
   if (isolate || scenario.isolate_agent)
     options.agent_source =
-        std::make_shared<host::IsolatedAgents>(registry.search_path(), host::run_limits());
+        std::make_shared<isolation::IsolatedAgents>(registry.search_path(), isolation::run_limits());
   if (out_dir.empty())
     out_dir = "runs/" + scenario.name + "-" +
               (scenario.seeds.empty() ? std::to_string(scenario.seed) : std::string("seeds"));

@@ -1,6 +1,7 @@
 #include "env_pool.hpp"
 
 #include <rl/host/errors.hpp>
+#include <rl/host/spaces.hpp>
 #include <rl/host/params.hpp>
 
 #include <set>

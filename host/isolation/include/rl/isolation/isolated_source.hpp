@@ -1,4 +1,4 @@
-// rl/host/isolated_source.hpp — agents run in a sandboxed worker
+// rl/isolation/isolated_source.hpp — agents run in a sandboxed worker
 // (rl/isolation/isolated_agent.hpp). The host never dlopens the agent's
 // library: it reads the descriptors in a worker (to validate parameters
 // against the schema) and creates the agent through an IsolatedAgent proxy.
@@ -10,39 +10,39 @@
 #include <string>
 #include <vector>
 
-namespace rl::host {
+namespace rl::isolation {
 
-class IsolatedAgents : public AgentSource {
+class IsolatedAgents : public host::AgentSource {
  public:
   // `search_path`: folders where an agent given by id is looked for (each
   // library there is inspected in a worker, never loaded here).
-  IsolatedAgents(std::vector<std::string> search_path, isolation::Limits limits,
+  IsolatedAgents(std::vector<std::string> search_path, Limits limits,
                  std::string worker_path = "");
 
   const rl_plugin_descriptor_t& resolve(const std::string& plugin, const std::string& id,
                                         const std::string& base_dir) override;
   std::string file() const override { return file_; }
-  AgentHandle create(const ParamSet& params, const rl_space_t& obs, const rl_space_t& act,
-                     const HostServices& host, uint64_t seed) override;
+  host::AgentHandle create(const host::ParamSet& params, const rl_space_t& obs, const rl_space_t& act,
+                     const host::HostServices& host, uint64_t seed) override;
 
-  const isolation::Limits& limits() const { return limits_; }
+  const Limits& limits() const { return limits_; }
   // The outcome of the last inspection (after resolve) or of the last agent
   // (after create): its verdict, times, memory and protections. Final once
   // the agent handle returned by create() has been destroyed.
-  const isolation::Outcome& outcome() const;
+  const Outcome& outcome() const;
 
  private:
   void inspect(const std::string& path);
-  void set_descriptor(const isolation::DescriptorInfo& d);
+  void set_descriptor(const DescriptorInfo& d);
 
   std::vector<std::string> search_path_;
-  isolation::Limits limits_;
+  Limits limits_;
   std::string worker_path_;
   std::string file_;
-  isolation::PluginInfo info_;
-  std::shared_ptr<isolation::IsolatedAgent> agent_;
+  PluginInfo info_;
+  std::shared_ptr<IsolatedAgent> agent_;
   // An owned copy of the chosen descriptor, in the C layout.
-  isolation::DescriptorInfo chosen_;
+  DescriptorInfo chosen_;
   std::vector<std::vector<const char*>> choices_;
   std::vector<rl_param_spec_t> specs_;
   rl_plugin_descriptor_t descriptor_{};
@@ -51,6 +51,6 @@ class IsolatedAgents : public AgentSource {
 // The limits of rlhost run --isolate: a deadline for each call, the memory,
 // file and output caps; no deadline and no CPU budget for the whole run,
 // which lasts as long as its scenario says (rlhost grade sets its own).
-isolation::Limits run_limits();
+Limits run_limits();
 
-}  // namespace rl::host
+}  // namespace rl::isolation

@@ -2,7 +2,7 @@
 
 #include "support.hpp"
 
-#include <rl/host/instances.hpp>
+#include <rl/host/spaces.hpp>
 
 namespace rl::host::check {
 

@@ -3,7 +3,7 @@
 
 #include <rl/host/errors.hpp>
 #include <rl/host/registry.hpp>
-#include <rl/host/suggest.hpp>
+#include "suggest.hpp"
 
 #include <cstdio>
 

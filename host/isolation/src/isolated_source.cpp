@@ -1,62 +1,62 @@
 #include <algorithm>
 #include <filesystem>
 #include <rl/host/errors.hpp>
-#include <rl/host/isolated_source.hpp>
+#include <rl/isolation/isolated_source.hpp>
 #include <rl/host/plugin_library.hpp>
-#include <rl/host/suggest.hpp>
+#include "suggest.hpp"
 #include <system_error>
 
 namespace fs = std::filesystem;
 
-namespace rl::host {
+namespace rl::isolation {
 
 namespace {
 
-std::string failure(const std::string& path, const isolation::Outcome& o) {
+std::string failure(const std::string& path, const Outcome& o) {
   return "agent plugin '" + path +
-         "' (inspected in a sandboxed worker): " + std::string(isolation::verdict_name(o.verdict)) +
+         "' (inspected in a sandboxed worker): " + std::string(verdict_name(o.verdict)) +
          ": " + o.message;
 }
 
 }  // namespace
 
-isolation::Limits run_limits() {
-  isolation::Limits l;
+Limits run_limits() {
+  Limits l;
   l.run_seconds = 0;           // no deadline for the whole run
   l.cpu_seconds = 1e7;         // nor a CPU budget that a long training would meet
   l.output_bytes = 64u << 20;  // a chatty agent's logs over a long run
   return l;
 }
 
-IsolatedAgents::IsolatedAgents(std::vector<std::string> search_path, isolation::Limits limits,
+IsolatedAgents::IsolatedAgents(std::vector<std::string> search_path, Limits limits,
                                std::string worker_path)
     : search_path_(std::move(search_path)), limits_(limits), worker_path_(std::move(worker_path)) {}
 
-const isolation::Outcome& IsolatedAgents::outcome() const {
+const Outcome& IsolatedAgents::outcome() const {
   return agent_ ? agent_->outcome() : info_.outcome;
 }
 
 void IsolatedAgents::inspect(const std::string& path) {
   agent_.reset();
   file_ = path;
-  info_ = isolation::inspect_plugin(path, limits_, worker_path_);
+  info_ = inspect_plugin(path, limits_, worker_path_);
 }
 
 const rl_plugin_descriptor_t& IsolatedAgents::resolve(const std::string& plugin,
                                                       const std::string& id,
                                                       const std::string& base_dir) {
-  if (looks_like_path(plugin)) {
+  if (host::looks_like_path(plugin)) {
     fs::path p(plugin);
     if (p.is_relative() && !base_dir.empty() && fs::exists(fs::path(base_dir) / p))
       p = fs::path(base_dir) / p;
     if (!fs::exists(p))
-      throw UsageError(
+      throw host::UsageError(
           "plugin file '" + plugin + "' does not exist" +
           (base_dir.empty() ? "" : " (looked beside the scenario and in the working directory)"));
     inspect(p.string());
-    if (info_.outcome.verdict != isolation::Verdict::ok)
-      throw PluginError(failure(p.string(), info_.outcome));
-    std::vector<const isolation::DescriptorInfo*> agents;
+    if (info_.outcome.verdict != Verdict::ok)
+      throw host::PluginError(failure(p.string(), info_.outcome));
+    std::vector<const DescriptorInfo*> agents;
     std::vector<std::string> ids, agent_ids;
     for (const auto& d : info_.descriptors) {
       ids.push_back(d.id);
@@ -69,20 +69,20 @@ const rl_plugin_descriptor_t& IsolatedAgents::resolve(const std::string& plugin,
       const auto it = std::find_if(info_.descriptors.begin(), info_.descriptors.end(),
                                    [&](const auto& d) { return d.id == id; });
       if (it == info_.descriptors.end())
-        throw UsageError("plugin file '" + p.string() + "' holds no plugin with id '" + id + "'" +
-                         did_you_mean(id, ids) + "; it holds: " + join(ids, ", "));
+        throw host::UsageError("plugin file '" + p.string() + "' holds no plugin with id '" + id + "'" +
+                         host::did_you_mean(id, ids) + "; it holds: " + host::join(ids, ", "));
       if (it->kind != RL_PLUGIN_AGENT)
-        throw UsageError("plugin '" + id + "' in '" + p.string() + "' is an " +
-                         kind_name(it->kind) + ", but an agent is needed here");
+        throw host::UsageError("plugin '" + id + "' in '" + p.string() + "' is an " +
+                         host::kind_name(it->kind) + ", but an agent is needed here");
       set_descriptor(*it);
     } else if (agents.size() == 1) {
       set_descriptor(*agents[0]);
     } else if (agents.empty()) {
-      throw UsageError("plugin file '" + p.string() + "' holds no agent plugin");
+      throw host::UsageError("plugin file '" + p.string() + "' holds no agent plugin");
     } else {
-      throw UsageError(
+      throw host::UsageError(
           "plugin file '" + p.string() +
-          "' holds several agent plugins; choose one with id = \"...\": " + join(agent_ids, ", "));
+          "' holds several agent plugins; choose one with id = \"...\": " + host::join(agent_ids, ", "));
     }
     return descriptor_;
   }
@@ -96,14 +96,14 @@ const rl_plugin_descriptor_t& IsolatedAgents::resolve(const std::string& plugin,
     std::sort(files.begin(), files.end());
     for (const auto& f : files) {
       inspect(f);
-      if (info_.outcome.verdict != isolation::Verdict::ok) {
+      if (info_.outcome.verdict != Verdict::ok) {
         problems.push_back(failure(f, info_.outcome));
         continue;
       }
       for (const auto& d : info_.descriptors) {
         if (d.id == plugin) {
           if (d.kind != RL_PLUGIN_AGENT)
-            throw UsageError("plugin '" + plugin + "' (" + f + ") is an " + kind_name(d.kind) +
+            throw host::UsageError("plugin '" + plugin + "' (" + f + ") is an " + host::kind_name(d.kind) +
                              ", but an agent is needed here");
           set_descriptor(d);
           return descriptor_;
@@ -113,13 +113,13 @@ const rl_plugin_descriptor_t& IsolatedAgents::resolve(const std::string& plugin,
     }
   }
   std::string msg = "no agent plugin with id '" + plugin + "' on the plugin path (" +
-                    join(search_path_, ":") + ")" + did_you_mean(plugin, agent_ids);
-  if (!agent_ids.empty()) msg += "; agents available: " + join(agent_ids, ", ");
+                    host::join(search_path_, ":") + ")" + host::did_you_mean(plugin, agent_ids);
+  if (!agent_ids.empty()) msg += "; agents available: " + host::join(agent_ids, ", ");
   for (const auto& p : problems) msg += "\n  (skipped: " + p + ")";
-  throw UsageError(msg);
+  throw host::UsageError(msg);
 }
 
-void IsolatedAgents::set_descriptor(const isolation::DescriptorInfo& d) {
+void IsolatedAgents::set_descriptor(const DescriptorInfo& d) {
   chosen_ = d;
   choices_.clear();
   specs_.clear();
@@ -137,10 +137,10 @@ void IsolatedAgents::set_descriptor(const isolation::DescriptorInfo& d) {
                  specs_.data(),           specs_.size()};
 }
 
-AgentHandle IsolatedAgents::create(const ParamSet& params, const rl_space_t& obs,
-                                   const rl_space_t& act, const HostServices& host,
+host::AgentHandle IsolatedAgents::create(const host::ParamSet& params, const rl_space_t& obs,
+                                   const rl_space_t& act, const host::HostServices& host,
                                    uint64_t seed) {
-  isolation::AgentSpec spec;
+  AgentSpec spec;
   spec.plugin_path = file_;
   spec.agent_id = chosen_.id;
   spec.params = *params.c();
@@ -150,14 +150,14 @@ AgentHandle IsolatedAgents::create(const ParamSet& params, const rl_space_t& obs
   spec.limits = limits_;
   spec.worker_path = worker_path_;
   spec.host = host.c();  // its environment model, if offered, is copied to the worker
-  agent_ = isolation::IsolatedAgent::spawn(spec);
+  agent_ = IsolatedAgent::spawn(spec);
   const rl_agent_t* a = agent_->agent();
   if (a == nullptr) {
     const auto& o = agent_->outcome();
-    throw PluginError("agent '" + chosen_.id + "': create failed in its sandboxed worker (" +
-                      std::string(isolation::verdict_name(o.verdict)) + "): " + o.message);
+    throw host::PluginError("agent '" + chosen_.id + "': create failed in its sandboxed worker (" +
+                      std::string(verdict_name(o.verdict)) + "): " + o.message);
   }
-  return AgentHandle(a);
+  return host::AgentHandle(a);
 }
 
-}  // namespace rl::host
+}  // namespace rl::isolation

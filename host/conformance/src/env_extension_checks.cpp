@@ -3,6 +3,8 @@
 #include "env_context.hpp"
 #include "env_runner.hpp"
 
+#include <rl/host/spaces.hpp>
+
 #include <cmath>
 
 namespace rl::host::check {

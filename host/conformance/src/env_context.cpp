@@ -1,6 +1,7 @@
 #include "env_context.hpp"
 
 #include <rl/host/errors.hpp>
+#include <rl/host/spaces.hpp>
 
 namespace rl::host::check {
 

@@ -5,7 +5,8 @@
 
 #include <rl/host/check.hpp>
 #include <rl/host/errors.hpp>
-#include <rl/host/instances.hpp>
+#include <rl/host/handles.hpp>
+#include <rl/host/spaces.hpp>
 #include <rl/host/params.hpp>
 
 #include <cmath>

@@ -7,7 +7,7 @@
 
 #include <rl/host/check.hpp>
 #include <rl/host/params.hpp>
-#include <rl/host/streams.hpp>
+#include "streams.hpp"
 #include <rl/sdk/random.hpp>
 #include <string>
 #include <vector>

@@ -2,10 +2,13 @@
 #include "commands.hpp"
 
 #include <rl/host/errors.hpp>
-#include <rl/host/instances.hpp>
+#include <rl/host/status.hpp>
+#include <rl/host/handles.hpp>
+#include <rl/host/host_services.hpp>
+#include <rl/host/spaces.hpp>
 #include <rl/host/params.hpp>
 #include <rl/host/registry.hpp>
-#include <rl/host/suggest.hpp>
+#include "suggest.hpp"
 
 #include <cstdio>
 
@@ -56,8 +59,8 @@ int cmd_describe(Args& args, const Globals& globals) {
       host::EnvHandle env = host::create_env(ref, params, services);
       rl_space_t o{}, a{};
       rl_error_t err{};
-      host::check_status(env->observation_space(env.get(), &o, &err), err, d.id, "observation_space");
-      host::check_status(env->action_space(env.get(), &a, &err), err, d.id, "action_space");
+      host::require_ok(env->observation_space(env.get(), &o, &err), err, d.id, "observation_space");
+      host::require_ok(env->action_space(env.get(), &a, &err), err, d.id, "action_space");
       std::printf("\nwith default parameters:\n  observation space  %s\n  action space       %s\n",
                   host::describe_space(o).c_str(), host::describe_space(a).c_str());
     } catch (const std::exception& e) {

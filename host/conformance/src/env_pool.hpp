@@ -5,7 +5,7 @@
 #include "support.hpp"
 
 #include <rl/host/check.hpp>
-#include <rl/host/instances.hpp>
+#include <rl/host/handles.hpp>
 #include <rl/host/plugin_library.hpp>
 
 #include <memory>

@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <cstring>
 #include <limits>
-#include <rl/host/instances.hpp>
+#include <rl/host/status.hpp>
 #include <sstream>
 
 namespace rl::host::check {

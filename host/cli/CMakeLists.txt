@@ -1,0 +1,11 @@
+# The rlhost program: run, list, describe, check, grade.
+add_executable(rlhost
+  main.cpp
+  args.cpp
+  cmd_run.cpp
+  cmd_list.cpp
+  cmd_describe.cpp
+  cmd_check.cpp
+  cmd_grade.cpp)
+target_link_libraries(rlhost PRIVATE rl_host rl_host_internal rl_conformance rl_isolation rl_grade)
+install(TARGETS rlhost RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,0 +1,13 @@
+# rlhost grade (rl/host/grade.hpp): every submission on every scenario, each
+# run in a sandboxed worker.
+find_package(nlohmann_json 3 REQUIRED)
+add_library(rl_grade STATIC
+  src/grade.cpp
+  src/record.cpp
+  src/report.cpp
+  src/run_isolated.cpp)
+add_library(rl::grade ALIAS rl_grade)
+target_include_directories(rl_grade PUBLIC include PRIVATE src)
+target_link_libraries(rl_grade PUBLIC rl_host rl_isolation
+                      PRIVATE rl_host_internal nlohmann_json::nlohmann_json)
+target_compile_definitions(rl_grade PRIVATE RL_HOST_VERSION="${PROJECT_VERSION}")

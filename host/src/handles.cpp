@@ -1,0 +1,36 @@
+#include <rl/host/errors.hpp>
+#include <rl/host/handles.hpp>
+#include <rl/host/status.hpp>
+
+namespace rl::host {
+
+namespace {
+std::string who(const PluginRef& ref) {
+  return std::string(kind_name(ref.descriptor->kind)) + " '" + ref.descriptor->id + "' (" +
+         ref.library->path() + ")";
+}
+}  // namespace
+
+EnvHandle create_env(const PluginRef& ref, const ParamSet& params, const HostServices& host) {
+  rl_env_t* env = nullptr;
+  rl_error_t err{};
+  const auto* f = ref.library->factory();
+  require_ok(f->create_env(f, ref.descriptor->id, params.c(), host.c(), &env, &err), err,
+               who(ref), "create");
+  if (env == nullptr) throw PluginError(who(ref) + ": create returned no instance");
+  return EnvHandle(env);
+}
+
+AgentHandle create_agent(const PluginRef& ref, const ParamSet& params, const rl_space_t& obs,
+                         const rl_space_t& act, const HostServices& host, uint64_t seed) {
+  rl_agent_t* agent = nullptr;
+  rl_error_t err{};
+  const auto* f = ref.library->factory();
+  require_ok(f->create_agent(f, ref.descriptor->id, params.c(), &obs, &act, host.c(), seed,
+                               &agent, &err),
+               err, who(ref), "create");
+  if (agent == nullptr) throw PluginError(who(ref) + ": create returned no instance");
+  return AgentHandle(agent);
+}
+
+}  // namespace rl::host
