@@ -1,9 +1,11 @@
 # The host, one folder per library:
+#   calls/        rl_host_calls: header-only helpers for calling plugins (rl/host/calls.hpp)
 #   src/          rl_host: loader, registry, scenarios, parameters, runner, results
 #   conformance/  rl_conformance: the checker behind `rlhost check`
 #   isolation/    rl_isolation: agents in a sandboxed worker (and the rlworker program)
 #   grade/        rl_grade: `rlhost grade`
 #   cli/          the rlhost program
+add_subdirectory(calls)
 add_subdirectory(src)
 add_subdirectory(conformance)
 add_subdirectory(isolation)

@@ -16,7 +16,7 @@ target_link_libraries(rl_isolation PUBLIC rl::plugin_api rl_isolation_wire rl_ho
                       PRIVATE rl_host_internal)
 
 add_executable(rlworker worker/main.cpp worker/init.cpp worker/server.cpp worker/sandbox.cpp)
-target_link_libraries(rlworker PRIVATE rl_isolation_wire PkgConfig::SECCOMP ${CMAKE_DL_LIBS})
+target_link_libraries(rlworker PRIVATE rl_isolation_wire rl::host_calls PkgConfig::SECCOMP ${CMAKE_DL_LIBS})
 # The host library needs its worker next to the programs that use it.
 add_dependencies(rl_isolation rlworker)
 install(TARGETS rlworker RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

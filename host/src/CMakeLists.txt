@@ -23,7 +23,7 @@ add_library(rl_host STATIC
 add_library(rl::host ALIAS rl_host)
 target_include_directories(rl_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/../include)
 target_compile_definitions(rl_host PRIVATE RL_PLUGIN_DIR_FROM_BIN="../${RL_INSTALL_PLUGIN_DIR}")
-target_link_libraries(rl_host PUBLIC rl::plugin_api tomlplusplus::tomlplusplus
+target_link_libraries(rl_host PUBLIC rl::plugin_api rl::host_calls tomlplusplus::tomlplusplus
                       PRIVATE nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
 
 # The private helpers of this folder (suggest.hpp, streams.hpp), for the

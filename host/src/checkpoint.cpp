@@ -2,6 +2,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <rl/host/calls.hpp>
 #include <rl/host/checkpoint.hpp>
 #include <rl/host/errors.hpp>
 #include <rl/host/status.hpp>
@@ -152,13 +153,8 @@ std::optional<TrainCheckpoint> read_checkpoint(const std::string& run_dir) {
   return c;
 }
 
-const rl_agent_state_t* agent_state_ext(const rl_agent_t* agent) {
-  if (agent->get_extension == nullptr) return nullptr;
-  return static_cast<const rl_agent_state_t*>(agent->get_extension(agent, RL_EXT_AGENT_STATE));
-}
-
 std::string save_agent_state(const rl_agent_t* agent, const std::string& who) {
-  const rl_agent_state_t* ext = agent_state_ext(agent);
+  const auto* ext = find_extension<rl_agent_state_t>(*agent);
   if (ext == nullptr)
     throw UsageError(who + " cannot be checkpointed: it has no state extension (" RL_EXT_AGENT_STATE
                            ")");
@@ -170,7 +166,7 @@ std::string save_agent_state(const rl_agent_t* agent, const std::string& who) {
 }
 
 void load_agent_state(const rl_agent_t* agent, const std::string& bytes, const std::string& who) {
-  const rl_agent_state_t* ext = agent_state_ext(agent);
+  const auto* ext = find_extension<rl_agent_state_t>(*agent);
   if (ext == nullptr)
     throw UsageError(who + " cannot be resumed: it has no state extension (" RL_EXT_AGENT_STATE
                            ")");

@@ -1,3 +1,4 @@
+#include <rl/host/calls.hpp>
 #include <rl/host/host_services.hpp>
 
 #include <cstdio>
@@ -17,10 +18,7 @@ HostServices::HostServices() {
 
 void HostServices::offer_env_model(const rl_env_t* env) {
   env_ = env;
-  model_ = env->get_extension
-               ? static_cast<const rl_env_tabular_model_t*>(
-                     env->get_extension(env, RL_EXT_ENV_TABULAR_MODEL))
-               : nullptr;
+  model_ = find_extension<rl_env_tabular_model_t>(*env);
 }
 
 const void* HostServices::get_extension(const rl_host_t* host, const char* id) {

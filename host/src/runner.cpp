@@ -2,6 +2,7 @@
 #include <cmath>
 #include <deque>
 #include <numeric>
+#include <rl/host/calls.hpp>
 #include <rl/host/agent_source.hpp>
 #include <rl/host/checkpoint.hpp>
 #include <rl/host/errors.hpp>
@@ -43,12 +44,11 @@ std::vector<rl_metric_t> read_metrics(const rl_env_t* env, const std::string& na
   std::vector<rl_metric_t> out(8);
   size_t count = 0;
   rl_error_t err{};
-  rl_status_t st = env->episode_metrics(env, out.data(), out.size(), &count, &err);
-  if (st == RL_STATUS_BUFFER_TOO_SMALL) {
-    out.resize(count);
-    st = env->episode_metrics(env, out.data(), out.size(), &count, &err);
-  }
-  require_ok(st, err, name, "episode_metrics");
+  require_ok(read_counted(out, count, err,
+                          [env](rl_metric_t* m, size_t capacity, size_t* n, rl_error_t* e) {
+                            return env->episode_metrics(env, m, capacity, n, e);
+                          }),
+             err, name, "episode_metrics");
   out.resize(count);
   return out;
 }
@@ -97,12 +97,8 @@ class Episodes {
     if (!discrete_calls || obs_space.kind != RL_SPACE_DISCRETE ||
         act_space.kind != RL_SPACE_DISCRETE)
       return;
-    const auto* de = env->get_extension ? static_cast<const rl_env_discrete_t*>(
-                                              env->get_extension(env, RL_EXT_ENV_DISCRETE))
-                                        : nullptr;
-    const auto* da = agent->get_extension ? static_cast<const rl_agent_discrete_t*>(
-                                                agent->get_extension(agent, RL_EXT_AGENT_DISCRETE))
-                                          : nullptr;
+    const auto* de = find_extension<rl_env_discrete_t>(*env);
+    const auto* da = find_extension<rl_agent_discrete_t>(*agent);
     if (de != nullptr && de->step != nullptr && da != nullptr && da->act != nullptr &&
         da->observe != nullptr) {
       discrete_env_ = de;
@@ -258,27 +254,21 @@ class Episodes {
 };
 
 void read_agent_metrics(const rl_agent_t* agent, const std::string& name, RunResult& out) {
-  const auto* ext = agent->get_extension ? static_cast<const rl_agent_metrics_t*>(
-                                               agent->get_extension(agent, RL_EXT_AGENT_METRICS))
-                                         : nullptr;
+  const auto* ext = find_extension<rl_agent_metrics_t>(*agent);
   if (ext == nullptr) return;
   std::vector<rl_metric_t> m(16);
   size_t count = 0;
   rl_error_t err{};
-  rl_status_t st = ext->metrics(agent, m.data(), m.size(), &count, &err);
-  if (st == RL_STATUS_BUFFER_TOO_SMALL) {
-    m.resize(count);
-    st = ext->metrics(agent, m.data(), m.size(), &count, &err);
-  }
-  require_ok(st, err, name, "training metrics");
+  require_ok(read_counted(m, count, err,
+                          [&](rl_metric_t* out, size_t capacity, size_t* n, rl_error_t* e) {
+                            return ext->metrics(agent, out, capacity, n, e);
+                          }),
+             err, name, "training metrics");
   for (size_t i = 0; i < count; ++i) out.agent_metrics.emplace_back(m[i].name, m[i].value);
 }
 
 void read_tabular_values(const rl_agent_t* agent, const std::string& name, RunResult& out) {
-  const auto* ext = agent->get_extension
-                        ? static_cast<const rl_agent_tabular_values_t*>(
-                              agent->get_extension(agent, RL_EXT_AGENT_TABULAR_VALUES))
-                        : nullptr;
+  const auto* ext = find_extension<rl_agent_tabular_values_t>(*agent);
   if (ext == nullptr) return;
   rl_error_t err{};
   uint64_t n = 0;
@@ -292,10 +282,7 @@ void read_tabular_values(const rl_agent_t* agent, const std::string& name, RunRe
 }
 
 std::string render_png(const rl_env_t* env, const std::string& name) {
-  const auto* ext =
-      env->get_extension
-          ? static_cast<const rl_env_render_png_t*>(env->get_extension(env, RL_EXT_ENV_RENDER_PNG))
-          : nullptr;
+  const auto* ext = find_extension<rl_env_render_png_t>(*env);
   if (ext == nullptr) return "";
   std::string bytes;
   StringOut out(bytes);
@@ -383,7 +370,7 @@ RunResult run_scenario(const Scenario& s, Registry& registry, const RunOptions& 
     const bool by_steps = s.train_steps >= 0;
     int64_t k = 0, steps = 0;
     double wall_before = 0.0;
-    if (options.checkpoint_every > 0 && agent_state_ext(agent.get()) == nullptr)
+    if (options.checkpoint_every > 0 && find_extension<rl_agent_state_t>(*agent) == nullptr)
       throw UsageError("--checkpoint-every: " + agent_name + " has no state extension (" +
                        RL_EXT_AGENT_STATE + "), so its runs cannot be checkpointed");
     TrainCheckpoint mark{out.env_id,

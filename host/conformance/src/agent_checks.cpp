@@ -3,6 +3,7 @@
 #include "agent_script.hpp"
 #include "support.hpp"
 
+#include <rl/host/calls.hpp>
 #include <rl/host/check.hpp>
 #include <rl/host/errors.hpp>
 #include <rl/host/handles.hpp>
@@ -37,7 +38,7 @@ const Combo kCombos[] = {
 };
 
 bool has_model(const rl_env_t* env) {
-  return env != nullptr && env->get_extension(env, RL_EXT_ENV_TABULAR_MODEL) != nullptr;
+  return env != nullptr && find_extension<rl_env_tabular_model_t>(*env) != nullptr;
 }
 
 std::string join(const std::vector<std::string>& v) {
@@ -114,8 +115,7 @@ class AgentCheck {
     Created d = create(c, *host_, seed);
     if (!d.agent) return;
     const rl_agent_t* a = d.agent.get();
-    const auto* ext =
-        static_cast<const rl_agent_discrete_t*>(a->get_extension(a, RL_EXT_AGENT_DISCRETE));
+    const auto* ext = find_extension<rl_agent_discrete_t>(*a);
     if (ext == nullptr) {
       report_.skip(scope_, p + "discrete_calls", "no " RL_EXT_AGENT_DISCRETE " extension for these spaces");
       return;
@@ -204,7 +204,7 @@ class AgentCheck {
   }
 
   void state(const Combo& c, const std::string& p, const rl_agent_t* a) {
-    const auto* ext = static_cast<const rl_agent_state_t*>(a->get_extension(a, RL_EXT_AGENT_STATE));
+    const auto* ext = find_extension<rl_agent_state_t>(*a);
     if (ext == nullptr) {
       report_.skip(scope_, p + "state_round_trip", "no " RL_EXT_AGENT_STATE " extension");
       return;
@@ -251,7 +251,7 @@ class AgentCheck {
     Created m = create(c, *host_, derive(options_.seed, "agent"));
     if (!m.agent) return;
     const rl_agent_t* a = m.agent.get();
-    const auto* ext = static_cast<const rl_agent_metrics_t*>(a->get_extension(a, RL_EXT_AGENT_METRICS));
+    const auto* ext = find_extension<rl_agent_metrics_t>(*a);
     if (ext == nullptr) {
       report_.skip(scope_, p + "metrics", "no " RL_EXT_AGENT_METRICS " extension");
       return;

@@ -3,6 +3,7 @@
 #include "env_context.hpp"
 #include "env_runner.hpp"
 
+#include <rl/host/calls.hpp>
 #include <rl/host/spaces.hpp>
 
 #include <cmath>
@@ -28,7 +29,7 @@ class EnvExtensionCheck : EnvContext {
   void state() {
     EnvHandle a = create(), b = create();
     if (!a || !b) return;
-    const auto* ext = static_cast<const rl_env_state_t*>(a->get_extension(a.get(), RL_EXT_ENV_STATE));
+    const auto* ext = find_extension<rl_env_state_t>(*a);
     if (ext == nullptr) {
       report_.skip(scope_, "env.state_round_trip", "no " RL_EXT_ENV_STATE " extension");
       return;
@@ -81,8 +82,7 @@ class EnvExtensionCheck : EnvContext {
   void tabular_model() {
     EnvHandle env = create();
     if (!env) return;
-    const auto* m = static_cast<const rl_env_tabular_model_t*>(
-        env->get_extension(env.get(), RL_EXT_ENV_TABULAR_MODEL));
+    const auto* m = find_extension<rl_env_tabular_model_t>(*env);
     if (m == nullptr) {
       report_.skip(scope_, "env.model_size", "no " RL_EXT_ENV_TABULAR_MODEL " extension");
       return;
@@ -158,8 +158,7 @@ class EnvExtensionCheck : EnvContext {
   void discrete_steps() {
     EnvHandle a = create(), b = create();
     if (!a || !b) return;
-    const auto* ext =
-        static_cast<const rl_env_discrete_t*>(b->get_extension(b.get(), RL_EXT_ENV_DISCRETE));
+    const auto* ext = find_extension<rl_env_discrete_t>(*b);
     if (ext == nullptr) {
       report_.skip(scope_, "env.discrete_steps", "no " RL_EXT_ENV_DISCRETE " extension");
       return;
@@ -187,7 +186,7 @@ class EnvExtensionCheck : EnvContext {
   void render_ansi() {
     EnvHandle env = create();
     if (!env) return;
-    const auto* ext = static_cast<const rl_env_render_ansi_t*>(env->get_extension(env.get(), RL_EXT_ENV_RENDER_ANSI));
+    const auto* ext = find_extension<rl_env_render_ansi_t>(*env);
     if (ext == nullptr) {
       report_.skip(scope_, "env.render_ansi", "no " RL_EXT_ENV_RENDER_ANSI " extension");
       return;

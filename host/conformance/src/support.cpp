@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstring>
 #include <limits>
+#include <rl/host/calls.hpp>
 #include <rl/host/status.hpp>
 #include <sstream>
 
@@ -151,8 +152,7 @@ std::string CheckHost::model_text() const {
 }
 
 static const rl_env_tabular_model_t* env_model(const rl_env_t* env) {
-  return static_cast<const rl_env_tabular_model_t*>(
-      env->get_extension(env, RL_EXT_ENV_TABULAR_MODEL));
+  return find_extension<rl_env_tabular_model_t>(*env);
 }
 
 rl_status_t CheckHost::env_size(const rl_host_t* host, uint64_t* s, uint64_t* a, rl_error_t* err) {

@@ -5,6 +5,7 @@
 
 #include <rl/plugin.h>
 
+#include <rl/host/calls.hpp>
 #include <rl/host/check.hpp>
 #include <rl/host/params.hpp>
 #include "streams.hpp"
@@ -81,34 +82,32 @@ template <class Call>
 bool read_metric_names(Call&& call, std::vector<std::string>& names, std::string& why) {
   rl_error_t err{};
   size_t count = 0;
-  rl_metric_t probe[1];
-  rl_status_t st = call(probe, 0, &count, &err);
-  std::vector<rl_metric_t> buffer;
-  if (st == RL_STATUS_OK) {
+  std::vector<rl_metric_t> buffer;  // empty: capacity 0 first
+  bool retried = false;             // the first call answered buffer too small
+  const rl_status_t st = read_counted(buffer, count, err, call, [&](size_t asked) {
+    retried = true;
+    return asked != 0;
+  });
+  if (!retried) {
+    if (st != RL_STATUS_OK) {
+      why = "failed with " + status_text(st) + ": " + message(err);
+      return false;
+    }
     if (count != 0) {
       why = "capacity 0 returned ok with count " + std::to_string(count) +
             " instead of buffer too small";
       return false;
     }
-  } else if (st == RL_STATUS_BUFFER_TOO_SMALL) {
-    if (count == 0) {
-      why = "capacity 0 returned buffer too small but set count to 0";
-      return false;
-    }
-    buffer.resize(count);
-    size_t second = 0;
-    st = call(buffer.data(), buffer.size(), &second, &err);
-    if (st != RL_STATUS_OK) {
-      why = "capacity " + std::to_string(count) + " (the count it asked for) returned " +
-            status_text(st) + ": " + message(err);
-      return false;
-    }
-    if (second != count) {
-      why = "asked for " + std::to_string(count) + " entries, then wrote " + std::to_string(second);
-      return false;
-    }
-  } else {
-    why = "failed with " + status_text(st) + ": " + message(err);
+  } else if (buffer.empty()) {
+    why = "capacity 0 returned buffer too small but set count to 0";
+    return false;
+  } else if (st != RL_STATUS_OK) {
+    why = "capacity " + std::to_string(buffer.size()) + " (the count it asked for) returned " +
+          status_text(st) + ": " + message(err);
+    return false;
+  } else if (count != buffer.size()) {
+    why = "asked for " + std::to_string(buffer.size()) + " entries, then wrote " +
+          std::to_string(count);
     return false;
   }
   names.clear();

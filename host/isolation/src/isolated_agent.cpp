@@ -1,5 +1,6 @@
 // The proxy agent: each rl_agent_t call becomes one round trip to the worker.
 #include <rl/isolation/isolated_agent.hpp>
+#include <rl/host/calls.hpp>
 
 #include "process.hpp"
 
@@ -64,9 +65,7 @@ std::string status_text(rl_status_t st, const rl_error_t& err) {
 // checks it and encodes it for the worker. Returns false with `error` set
 // when the model fails or exceeds wire::kMaxModel encoded bytes.
 bool read_env_model(const rl_host_t* host, std::vector<uint8_t>& bytes, std::string& error) {
-  const auto* ext = host != nullptr && host->get_extension != nullptr
-                        ? static_cast<const rl_host_env_model_t*>(host->get_extension(host, RL_HOST_EXT_ENV_MODEL))
-                        : nullptr;
+  const auto* ext = host != nullptr ? rl::host::find_extension<rl_host_env_model_t>(*host) : nullptr;
   if (ext == nullptr) return true;  // none offered
   const std::string what = "the environment's tabular model (for the agent's worker): ";
   wire::EnvModel m;
@@ -99,12 +98,17 @@ bool read_env_model(const rl_host_t* host, std::vector<uint8_t>& bytes, std::str
   for (uint64_t s = 0; s < m.states; ++s)
     for (uint64_t a = 0; a < m.actions; ++a) {
       size_t count = 0;
-      st = ext->outcomes(host, s, a, buffer.data(), buffer.size(), &count, &err);
-      if (st == RL_STATUS_BUFFER_TOO_SMALL) {
-        if (count > cap / wire::kModelOutcomeBytes) return too_large();
-        buffer.resize(count);
-        st = ext->outcomes(host, s, a, buffer.data(), buffer.size(), &count, &err);
-      }
+      bool too_many = false;
+      st = rl::host::read_counted(
+          buffer, count, err,
+          [&](rl_model_outcome_t* out, size_t capacity, size_t* n, rl_error_t* e) {
+            return ext->outcomes(host, s, a, out, capacity, n, e);
+          },
+          [&](size_t asked) {
+            too_many = asked > cap / wire::kModelOutcomeBytes;
+            return !too_many;
+          });
+      if (too_many) return too_large();
       const std::string where = "state " + std::to_string(s) + ", action " + std::to_string(a) + ": ";
       if (st != RL_STATUS_OK) {
         error = what + where + "outcomes failed (" + status_text(st, err) + ")";

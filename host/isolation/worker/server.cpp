@@ -1,5 +1,6 @@
 // The server (pid 2): loads the plugin inside the sandbox and serves calls.
 #include "../src/futex.hpp"
+#include <rl/host/calls.hpp>
 #include "worker.hpp"
 
 #include <algorithm>
@@ -148,8 +149,7 @@ int64_t read_string(const rl_istream_t* s, void* buffer, uint64_t size) {
 // The tabular value function, whole: the host answers the extension's three
 // calls from it (and checks it).
 void serve_values(const rl_agent_t* agent, wire::ExtReply& reply, rl_error_t& err) {
-  const auto* ext =
-      static_cast<const rl_agent_tabular_values_t*>(agent->get_extension(agent, RL_EXT_AGENT_TABULAR_VALUES));
+  const auto* ext = rl::host::find_extension<rl_agent_tabular_values_t>(*agent);
   if (ext == nullptr) {
     reply.status = RL_STATUS_UNSUPPORTED;
     return;
@@ -186,19 +186,23 @@ void serve_extension(const rl_agent_t* agent) {
     if (req.kind == wire::Ext::values) {
       serve_values(agent, reply, err);
     } else if (req.kind == wire::Ext::metrics) {
-      const auto* ext = static_cast<const rl_agent_metrics_t*>(agent->get_extension(agent, RL_EXT_AGENT_METRICS));
+      const auto* ext = rl::host::find_extension<rl_agent_metrics_t>(*agent);
       std::vector<rl_metric_t> metrics(16);
       size_t count = 0;
-      reply.status = ext ? ext->metrics(agent, metrics.data(), metrics.size(), &count, &err) : RL_STATUS_UNSUPPORTED;
-      if (reply.status == RL_STATUS_BUFFER_TOO_SMALL && count <= wire::kMaxMetrics) {
-        metrics.resize(count);
-        reply.status = ext->metrics(agent, metrics.data(), metrics.size(), &count, &err);
-      }
+      reply.status =
+          ext == nullptr
+              ? RL_STATUS_UNSUPPORTED
+              : rl::host::read_counted(
+                    metrics, count, err,
+                    [&](rl_metric_t* out, size_t capacity, size_t* n, rl_error_t* e) {
+                      return ext->metrics(agent, out, capacity, n, e);
+                    },
+                    [](size_t asked) { return asked <= wire::kMaxMetrics; });
       if (reply.status == RL_STATUS_OK)
         for (size_t i = 0; i < count && i < metrics.size(); ++i)
           reply.metrics.emplace_back(metrics[i].name ? metrics[i].name : "", metrics[i].value);
     } else {
-      const auto* ext = static_cast<const rl_agent_state_t*>(agent->get_extension(agent, RL_EXT_AGENT_STATE));
+      const auto* ext = rl::host::find_extension<rl_agent_state_t>(*agent);
       if (ext == nullptr) {
         reply.status = RL_STATUS_UNSUPPORTED;
       } else if (req.kind == wire::Ext::save) {
@@ -268,9 +272,9 @@ void run_server(wire::Config& config, sandbox::Report& report, int init_pid) {
   created.message = err.message;
   created.asked_for_model = asked_for_model;
   if (created.status == RL_STATUS_OK) {
-    if (agent->get_extension(agent, RL_EXT_AGENT_STATE) != nullptr) created.extensions |= wire::kHasState;
-    if (agent->get_extension(agent, RL_EXT_AGENT_METRICS) != nullptr) created.extensions |= wire::kHasMetrics;
-    if (agent->get_extension(agent, RL_EXT_AGENT_TABULAR_VALUES) != nullptr) created.extensions |= wire::kHasValues;
+    if (rl::host::find_extension<rl_agent_state_t>(*agent)) created.extensions |= wire::kHasState;
+    if (rl::host::find_extension<rl_agent_metrics_t>(*agent)) created.extensions |= wire::kHasMetrics;
+    if (rl::host::find_extension<rl_agent_tabular_values_t>(*agent)) created.extensions |= wire::kHasValues;
   }
   if (!wire::send_frame(kControlFd, wire::Msg::created, wire::encode_created(created))) finish(96);
   if (created.status != RL_STATUS_OK) finish(0);

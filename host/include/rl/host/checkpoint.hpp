@@ -46,8 +46,8 @@ void write_checkpoint(const std::string& run_dir, const TrainCheckpoint& c,
 // UsageError naming the file when it is not a checkpoint or is cut short.
 std::optional<TrainCheckpoint> read_checkpoint(const std::string& run_dir);
 
-// The agent's state extension, or nullptr.
-const rl_agent_state_t* agent_state_ext(const rl_agent_t* agent);
+// The agent's state through its RL_EXT_AGENT_STATE; throw UsageError when
+// it has none, PluginError when the call fails.
 std::string save_agent_state(const rl_agent_t* agent, const std::string& who);
 void load_agent_state(const rl_agent_t* agent, const std::string& bytes, const std::string& who);
 
