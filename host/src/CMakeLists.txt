@@ -7,6 +7,7 @@ find_package(nlohmann_json 3 REQUIRED)
 # private.
 add_library(rl_host STATIC
   checkpoint.cpp
+  episodes.cpp
   handles.cpp
   host_services.cpp
   multi_seed.cpp

@@ -1,56 +1,30 @@
+#include "progress.hpp"
+#include "streams.hpp"
+#include "suggest.hpp"
+
 #include <chrono>
 #include <cmath>
 #include <deque>
-#include <numeric>
 #include <rl/host/calls.hpp>
-#include <rl/host/agent_source.hpp>
 #include <rl/host/checkpoint.hpp>
 #include <rl/host/errors.hpp>
-#include <rl/host/status.hpp>
-#include <rl/host/handles.hpp>
-#include <rl/host/host_services.hpp>
-#include <rl/host/spaces.hpp>
-#include <rl/host/params.hpp>
-#include "progress.hpp"
-#include <rl/host/results.hpp>
-#include <rl/host/runner.hpp>
+#include <rl/host/run.hpp>
 #include <rl/host/seeds.hpp>
-#include "streams.hpp"
-#include "suggest.hpp"
-#include <sstream>
+#include <rl/host/spaces.hpp>
+#include <rl/host/status.hpp>
 
 namespace rl::host {
 
 namespace {
 
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
 std::string who(const PluginRef& ref) {
   return std::string(kind_name(ref.descriptor->kind)) + " '" + ref.descriptor->id + "'";
-}
-
-std::string value_text(const rl_space_t& s, const double* v) {
-  std::ostringstream out;
-  if (s.kind == RL_SPACE_DISCRETE) {
-    out << v[0];
-  } else {
-    out << "[";
-    for (uint64_t i = 0; i < s.size; ++i) out << (i ? ", " : "") << v[i];
-    out << "]";
-  }
-  return out.str();
-}
-
-// The environment's metric names (fixed per instance).
-std::vector<rl_metric_t> read_metrics(const rl_env_t* env, const std::string& name) {
-  std::vector<rl_metric_t> out(8);
-  size_t count = 0;
-  rl_error_t err{};
-  require_ok(read_counted(out, count, err,
-                          [env](rl_metric_t* m, size_t capacity, size_t* n, rl_error_t* e) {
-                            return env->episode_metrics(env, m, capacity, n, e);
-                          }),
-             err, name, "episode_metrics");
-  out.resize(count);
-  return out;
 }
 
 // One phase's figures from its episode records.
@@ -79,179 +53,13 @@ PhaseSummary summarise(const std::vector<EpisodeRecord>& records, bool training,
   return p;
 }
 
-class Episodes {
- public:
-  Episodes(const rl_env_t* env, const rl_agent_t* agent, const std::string& env_name,
-           const std::string& agent_name, const rl_space_t& obs_space, const rl_space_t& act_space,
-           uint64_t seed, bool discrete_calls)
-      : env_(env),
-        agent_(agent),
-        env_name_(env_name),
-        agent_name_(agent_name),
-        obs_space_(obs_space),
-        act_space_(act_space),
-        seed_(seed),
-        obs_(obs_space.size),
-        next_obs_(obs_space.size),
-        action_(act_space.size) {
-    if (!discrete_calls || obs_space.kind != RL_SPACE_DISCRETE ||
-        act_space.kind != RL_SPACE_DISCRETE)
-      return;
-    const auto* de = find_extension<rl_env_discrete_t>(*env);
-    const auto* da = find_extension<rl_agent_discrete_t>(*agent);
-    if (de != nullptr && de->step != nullptr && da != nullptr && da->act != nullptr &&
-        da->observe != nullptr) {
-      discrete_env_ = de;
-      discrete_agent_ = da;
-    }
-  }
-
-  // Runs one episode of at most `max_steps` steps (and at most `step_budget`
-  // when >= 0). Returns its record (metrics filled by the caller).
-  EpisodeRecord run(bool training, int64_t index, int64_t max_steps, int64_t step_budget) {
-    rl_error_t err{};
-    const uint64_t reset_seed =
-        derive(seed_, training ? "train" : "eval", static_cast<uint64_t>(index));
-    require_ok(env_->reset(env_, reset_seed, obs_.data(), obs_.size(), &err), err, env_name_,
-                 "reset");
-    require_ok(agent_->begin_episode(agent_, training, &err), err, agent_name_, "begin_episode");
-
-    EpisodeRecord rec{training, index, 0, 0.0, {}};
-    const int64_t limit = step_budget >= 0 ? std::min(max_steps, step_budget) : max_steps;
-    const rl_step_result_t r =
-        discrete_env_ != nullptr
-            ? steps(DiscreteCalls(*this, first_state()), training, index, limit, rec, err)
-            : steps(DoubleCalls(*this), training, index, limit, rec, err);
-    uint32_t reason = RL_EPISODE_TIME_LIMIT;
-    if (r.terminated)
-      reason = RL_EPISODE_TERMINATED;
-    else if (r.truncated)
-      reason = RL_EPISODE_TRUNCATED;
-    else if (step_budget >= 0 && rec.steps >= step_budget && step_budget < max_steps)
-      reason = RL_EPISODE_ABORTED;
-    require_ok(agent_->end_episode(agent_, reason, &err), err, agent_name_, "end_episode");
-    return rec;
-  }
-
- private:
-  const rl_env_t* env_;
-  const rl_agent_t* agent_;
-  const std::string& env_name_;
-  const std::string& agent_name_;
-  // The hot loop: the agent's act, the action's check, the env's step and
-  // (training) the agent's observe, nothing else. `calls` makes them with
-  // values as doubles or, when both sides offer it, as integers.
-  template <class Calls>
-  rl_step_result_t steps(Calls calls, bool training, int64_t index, int64_t limit,
-                         EpisodeRecord& rec, rl_error_t& err) {
-    rl_step_result_t r{};
-    while (rec.steps < limit) {
-      calls.act(training, err);
-      if (!calls.action_in_space()) [[unlikely]]
-        invalid_action(calls.action_text(), training, index, rec.steps);
-      r = {};
-      calls.step(r, err);
-      ++rec.steps;
-      rec.episode_return += r.reward;
-      if (training)
-        calls.observe(r, !r.terminated && (r.truncated || rec.steps >= limit), err);
-      calls.advance();
-      if (r.terminated || r.truncated) break;
-    }
-    return r;
-  }
-
-  // Per-step calls with observations and actions as doubles (any spaces).
-  class DoubleCalls {
-   public:
-    explicit DoubleCalls(Episodes& e)
-        : e_(e), obs_(e.obs_.data()), next_(e.next_obs_.data()), action_(e.action_.data()) {
-      t_.action = action_;
-      t_.action_length = e.action_.size();
-      t_.observation_length = e.obs_.size();
-    }
-    void act(bool explore, rl_error_t& err) {
-      require_ok(e_.agent_->act(e_.agent_, obs_, t_.observation_length, explore, action_,
-                                  t_.action_length, &err),
-                   err, e_.agent_name_, "act");
-    }
-    bool action_in_space() const { return space_contains(e_.act_space_, action_); }
-    std::string action_text() const { return value_text(e_.act_space_, action_); }
-    void step(rl_step_result_t& r, rl_error_t& err) {
-      require_ok(e_.env_->step(e_.env_, action_, t_.action_length, next_, t_.observation_length,
-                                 &r, &err),
-                   err, e_.env_name_, "step");
-    }
-    void observe(const rl_step_result_t& r, bool truncated, rl_error_t& err) {
-      t_.reward = r.reward;
-      t_.next_observation = next_;
-      t_.terminated = r.terminated;
-      t_.truncated = truncated;
-      require_ok(e_.agent_->observe(e_.agent_, &t_, &err), err, e_.agent_name_, "observe");
-    }
-    void advance() { std::swap(obs_, next_); }
-
-   private:
-    Episodes& e_;
-    double *obs_, *next_, *action_;
-    rl_transition_t t_{};
-  };
-
-  // The same with integer states and actions (RL_EXT_ENV_DISCRETE and
-  // RL_EXT_AGENT_DISCRETE), which spares both sides a conversion per value.
-  class DiscreteCalls {
-   public:
-    DiscreteCalls(Episodes& e, uint64_t state) : e_(e), state_(state) {}
-    void act(bool explore, rl_error_t& err) {
-      require_ok(e_.discrete_agent_->act(e_.agent_, state_, explore, &action_, &err), err,
-                   e_.agent_name_, "act");
-    }
-    bool action_in_space() const { return action_ < e_.act_space_.n; }
-    std::string action_text() const { return std::to_string(action_); }
-    void step(rl_step_result_t& r, rl_error_t& err) {
-      require_ok(e_.discrete_env_->step(e_.env_, action_, &next_, &r, &err), err, e_.env_name_,
-                   "step");
-      if (next_ >= e_.obs_space_.n) [[unlikely]]
-        e_.invalid_state(std::to_string(next_), "step");
-    }
-    void observe(const rl_step_result_t& r, bool truncated, rl_error_t& err) {
-      const rl_discrete_transition_t t{action_, r.reward, next_, r.terminated, truncated, {}};
-      require_ok(e_.discrete_agent_->observe(e_.agent_, &t, &err), err, e_.agent_name_,
-                   "observe");
-    }
-    void advance() { state_ = next_; }
-
-   private:
-    Episodes& e_;
-    uint64_t state_, next_ = 0, action_ = 0;
-  };
-
-  // The reset's observation as a state, for the discrete calls.
-  uint64_t first_state() const {
-    if (!space_contains(obs_space_, obs_.data()))
-      invalid_state(value_text(obs_space_, obs_.data()), "reset");
-    return static_cast<uint64_t>(obs_[0]);
-  }
-  [[noreturn]] void invalid_state(const std::string& state, const char* call) const {
-    throw PluginError(env_name_ + ": " + call + " returned the observation " + state +
-                      ", outside the observation space " + describe_space(obs_space_));
-  }
-  [[noreturn]] void invalid_action(const std::string& action, bool training, int64_t index,
-                                   int64_t step) const {
-    throw PluginError(agent_name_ + " returned the action " + action +
-                      ", outside the action space " +
-                      describe_space(act_space_) + " (" + (training ? "training" : "evaluation") +
-                      " episode " + std::to_string(index) + ", step " + std::to_string(step) + ")");
-  }
-
-  const rl_space_t& obs_space_;
-  const rl_space_t& act_space_;
-  uint64_t seed_;
-  std::vector<double> obs_, next_obs_, action_;
-  // Both offered, and both spaces discrete: the steps go through these.
-  const rl_env_discrete_t* discrete_env_ = nullptr;
-  const rl_agent_discrete_t* discrete_agent_ = nullptr;
-};
+// The mean return of the last 10% of the training episodes (at least one).
+double last_mean_return(const std::vector<EpisodeRecord>& episodes, int64_t n) {
+  const int64_t last = std::max<int64_t>(1, n / 10);
+  double sum = 0;
+  for (int64_t i = std::max<int64_t>(0, n - last); i < n; ++i) sum += episodes[i].episode_return;
+  return n > 0 ? sum / static_cast<double>(std::min(n, last)) : 0.0;
+}
 
 void read_agent_metrics(const rl_agent_t* agent, const std::string& name, RunResult& out) {
   const auto* ext = find_extension<rl_agent_metrics_t>(*agent);
@@ -298,6 +106,17 @@ std::string params_text(const std::vector<std::pair<std::string, std::string>>& 
   return out;
 }
 
+// What identifies a run in its checkpoint.
+TrainCheckpoint run_mark(const RunResult& out, uint64_t seed) {
+  TrainCheckpoint mark;
+  mark.env_id = out.env_id;
+  mark.agent_id = out.agent_id;
+  mark.env_params = params_text(out.env_params);
+  mark.agent_params = params_text(out.agent_params);
+  mark.seed = seed;
+  return mark;
+}
+
 // A checkpoint continues only the run it was written by.
 void check_same_run(const TrainCheckpoint& c, const TrainCheckpoint& now, const std::string& file) {
   auto differ = [&](const char* what, const std::string& then, const std::string& today) {
@@ -311,174 +130,193 @@ void check_same_run(const TrainCheckpoint& c, const TrainCheckpoint& now, const 
   if (c.seed != now.seed) differ("seed", std::to_string(c.seed), std::to_string(now.seed));
 }
 
+// The mean return of the last 100 episodes, for the progress bar.
+class RecentReturns {
+ public:
+  void add(double episode_return) {
+    recent_.push_back(episode_return);
+    sum_ += episode_return;
+    if (recent_.size() > 100) {
+      sum_ -= recent_.front();
+      recent_.pop_front();
+    }
+  }
+  double mean() const { return sum_ / static_cast<double>(recent_.size()); }
+
+ private:
+  std::deque<double> recent_;
+  double sum_ = 0;
+};
+
 }  // namespace
 
-RunResult run_scenario(const Scenario& s, Registry& registry, const RunOptions& options) {
-  RunResult out;
-  const PluginRef env_ref = registry.resolve(s.env.plugin, s.env.id, RL_PLUGIN_ENVIRONMENT, s.dir);
-  const std::string agent_plugin = options.agent_override.value_or(s.agent.plugin);
-  InProcessAgents in_process(registry);
-  AgentSource& agent_source = options.agent_source ? *options.agent_source : in_process;
+// Saves the run at the first episode boundary after every `every` training
+// steps (options.checkpoint_every; none when 0), and once more at the end.
+class Run::Checkpointer {
+ public:
+  Checkpointer(const RunOptions& options, TrainCheckpoint mark, int64_t steps)
+      : dir_(options.checkpoint_dir),
+        every_(options.checkpoint_every),
+        halt_after_(options.halt_after),
+        mark_(std::move(mark)),
+        next_(every_ > 0 ? (steps / every_ + 1) * every_ : 0) {}
+
+  bool due(int64_t steps) const { return every_ > 0 && steps >= next_; }
+  // options.halt_after checkpoints written.
+  bool halt() const { return halt_after_ > 0 && written_ >= halt_after_; }
+  // At the end of training: a resumed finished run only evaluates again.
+  bool final_due(int64_t steps) const {
+    return every_ > 0 && (written_ == 0 || mark_.steps != steps);
+  }
+
+  void write(const Run& run, double wall_seconds) {
+    mark_.next_episode = run.episode_;
+    mark_.steps = run.steps_;
+    mark_.wall_seconds = wall_seconds;
+    mark_.agent_state = save_agent_state(run.agent_.get(), run.agent_name_);
+    write_checkpoint(dir_, mark_, run.out_.episodes, written_ == 0 ? 0 : records_written_);
+    records_written_ = run.out_.episodes.size();
+    ++written_;
+    if (every_ > 0) next_ = (run.steps_ / every_ + 1) * every_;
+  }
+
+ private:
+  std::string dir_;
+  int64_t every_, halt_after_;
+  TrainCheckpoint mark_;
+  int64_t next_;
+  int64_t written_ = 0;
+  size_t records_written_ = 0;
+};
+
+Run::Run(const Scenario& s, Registry& registry, const RunOptions& options)
+    : s_(s),
+      options_(options),
+      env_ref_(registry.resolve(s.env.plugin, s.env.id, RL_PLUGIN_ENVIRONMENT, s.dir)),
+      in_process_(registry),
+      agents_(options.agent_source ? *options.agent_source : in_process_) {
+  const bool overridden = options.agent_override.has_value();
   const rl_plugin_descriptor_t& agent_descriptor =
-      agent_source.resolve(agent_plugin, options.agent_override ? std::string() : s.agent.id,
-                           options.agent_override ? std::string() : s.dir);
+      agents_.resolve(options.agent_override.value_or(s.agent.plugin),
+                      overridden ? std::string() : s.agent.id, overridden ? std::string() : s.dir);
+  env_params_ = build_params(*env_ref_.descriptor, s.env.params, "env.params", s.file);
+  agent_params_ = build_params(agent_descriptor, s.agent.params, "agent.params", s.file);
+  for (size_t i = 0; i < env_params_.size(); ++i)
+    out_.env_params.emplace_back(env_params_.name(i), env_params_.json(i));
+  for (size_t i = 0; i < agent_params_.size(); ++i)
+    out_.agent_params.emplace_back(agent_params_.name(i), agent_params_.json(i));
+  out_.env_id = env_ref_.descriptor->id;
+  out_.agent_id = agent_descriptor.id;
+  out_.env_file = env_ref_.library->path();
+  out_.agent_file = agents_.file();
+  env_name_ = who(env_ref_);
+  agent_name_ = std::string("agent '") + agent_descriptor.id + "'";
 
-  const ParamSet env_params = build_params(*env_ref.descriptor, s.env.params, "env.params", s.file);
-  const ParamSet agent_params =
-      build_params(agent_descriptor, s.agent.params, "agent.params", s.file);
-  for (size_t i = 0; i < env_params.size(); ++i)
-    out.env_params.emplace_back(env_params.name(i), env_params.json(i));
-  for (size_t i = 0; i < agent_params.size(); ++i)
-    out.agent_params.emplace_back(agent_params.name(i), agent_params.json(i));
-  out.env_id = env_ref.descriptor->id;
-  out.agent_id = agent_descriptor.id;
-  out.env_file = env_ref.library->path();
-  out.agent_file = agent_source.file();
-  const std::string env_name = who(env_ref);
-  const std::string agent_name = std::string("agent '") + agent_descriptor.id + "'";
-
-  HostServices env_host, agent_host;
-  EnvHandle env = create_env(env_ref, env_params, env_host);
-  rl_space_t obs_space{}, act_space{};
+  env_ = create_env(env_ref_, env_params_, env_host_);
   rl_error_t err{};
-  require_ok(env->observation_space(env.get(), &obs_space, &err), err, env_name,
-               "observation_space");
-  require_ok(env->action_space(env.get(), &act_space, &err), err, env_name, "action_space");
-  validate_space(obs_space, env_name, "observation");
-  validate_space(act_space, env_name, "action");
-  out.observation_space = describe_space(obs_space);
-  out.action_space = describe_space(act_space);
-  agent_host.offer_env_model(env.get());
-  AgentHandle agent =
-      agent_source.create(agent_params, obs_space, act_space, agent_host, derive(s.seed, "agent"));
+  require_ok(env_->observation_space(env_.get(), &obs_space_, &err), err, env_name_,
+             "observation_space");
+  require_ok(env_->action_space(env_.get(), &act_space_, &err), err, env_name_, "action_space");
+  validate_space(obs_space_, env_name_, "observation");
+  validate_space(act_space_, env_name_, "action");
+  out_.observation_space = describe_space(obs_space_);
+  out_.action_space = describe_space(act_space_);
+  agent_host_.offer_env_model(env_.get());
+  agent_ = agents_.create(agent_params_, obs_space_, act_space_, agent_host_, derive(s.seed, "agent"));
 
-  for (const auto& m : read_metrics(env.get(), env_name)) out.metric_names.emplace_back(m.name);
-  const size_t metric_count = out.metric_names.size();
-
-  Episodes episodes(env.get(), agent.get(), env_name, agent_name, obs_space, act_space, s.seed,
+  for (const auto& m : episode_metrics(env_.get(), env_name_)) out_.metric_names.emplace_back(m.name);
+  episodes_.emplace(env_.get(), agent_.get(), env_name_, agent_name_, obs_space_, act_space_, s.seed,
                     options.discrete_calls);
-  auto finish_episode = [&](EpisodeRecord rec) {
-    const auto m = read_metrics(env.get(), env_name);
-    if (m.size() != metric_count)
-      throw PluginError(env_name + ": episode_metrics changed its number of metrics");
-    for (const auto& x : m) rec.metrics.push_back(x.value);
-    out.episodes.push_back(std::move(rec));
-  };
+  if (options.checkpoint_every > 0 && find_extension<rl_agent_state_t>(*agent_) == nullptr)
+    throw UsageError("--checkpoint-every: " + agent_name_ + " has no state extension (" +
+                     RL_EXT_AGENT_STATE + "), so its runs cannot be checkpointed");
+}
 
-  // Training: an episode budget, or a step budget.
-  {
-    const bool by_steps = s.train_steps >= 0;
-    int64_t k = 0, steps = 0;
-    double wall_before = 0.0;
-    if (options.checkpoint_every > 0 && find_extension<rl_agent_state_t>(*agent) == nullptr)
-      throw UsageError("--checkpoint-every: " + agent_name + " has no state extension (" +
-                       RL_EXT_AGENT_STATE + "), so its runs cannot be checkpointed");
-    TrainCheckpoint mark{out.env_id,
-                         out.agent_id,
-                         params_text(out.env_params),
-                         params_text(out.agent_params),
-                         s.seed,
-                         0,
-                         0,
-                         0.0,
-                         {},
-                         {}};
-    if (options.resume) {
-      if (auto c = read_checkpoint(options.checkpoint_dir)) {
-        check_same_run(*c, mark, checkpoint_path(options.checkpoint_dir));
-        load_agent_state(agent.get(), c->agent_state, agent_name);
-        out.episodes = std::move(c->episodes);
-        k = c->next_episode;
-        steps = c->steps;
-        wall_before = c->wall_seconds;
-      }
-    }
-    Progress progress(options.progress, "train", by_steps ? s.train_steps : s.train_episodes,
-                      by_steps);
-    std::deque<double> recent;
-    double recent_sum = 0;
-    auto remember = [&](double episode_return) {
-      recent.push_back(episode_return);
-      recent_sum += episode_return;
-      if (recent.size() > 100) {
-        recent_sum -= recent.front();
-        recent.pop_front();
-      }
-    };
-    for (const auto& e : out.episodes) remember(e.episode_return);
-    const auto start = std::chrono::steady_clock::now();
-    const int64_t every = options.checkpoint_every;
-    int64_t next_checkpoint = every > 0 ? (steps / every + 1) * every : 0, written = 0;
-    size_t records_written = 0;
-    auto training_left = [&] { return by_steps ? steps < s.train_steps : k < s.train_episodes; };
-    auto checkpoint = [&] {
-      mark.next_episode = k;
-      mark.steps = steps;
-      mark.wall_seconds =
-          wall_before +
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      mark.agent_state = save_agent_state(agent.get(), agent_name);
-      write_checkpoint(options.checkpoint_dir, mark, out.episodes,
-                       written == 0 ? 0 : records_written);
-      records_written = out.episodes.size();
-      ++written;
-    };
-    while (training_left()) {
-      EpisodeRecord rec =
-          episodes.run(true, k, s.train_max_steps, by_steps ? s.train_steps - steps : -1);
-      ++k;
-      steps += rec.steps;
-      remember(rec.episode_return);
-      finish_episode(std::move(rec));
-      progress.update(k, steps, recent_sum / static_cast<double>(recent.size()));
-      if (every > 0 && steps >= next_checkpoint) {
-        checkpoint();
-        next_checkpoint = (steps / every + 1) * every;
-        if (options.halt_after > 0 && written >= options.halt_after && training_left()) {
-          progress.finish();
-          throw Halted("halted after the checkpoint at training step " + std::to_string(steps) +
-                       " (" + std::to_string(k) + " episodes)");
-        }
-      }
-    }
-    progress.finish();
-    // The final checkpoint: a resumed finished run only evaluates again.
-    if (every > 0 && (written == 0 || mark.steps != steps)) checkpoint();
-    const double wall =
-        wall_before +
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    out.train = summarise(out.episodes, true, metric_count, wall);
-    const int64_t n = out.train.episodes, last = std::max<int64_t>(1, n / 10);
-    double sum = 0;
-    for (int64_t i = std::max<int64_t>(0, n - last); i < n; ++i)
-      sum += out.episodes[i].episode_return;
-    out.train_last_mean_return = n > 0 ? sum / static_cast<double>(std::min(n, last)) : 0.0;
-  }
-  read_agent_metrics(agent.get(), agent_name, out);
+Run::~Run() = default;
 
-  // Evaluation: no exploration, no learning.
-  {
-    Progress progress(options.progress, "eval", s.eval_episodes, false);
-    const auto start = std::chrono::steady_clock::now();
-    int64_t steps = 0;
-    for (int64_t k = 0; k < s.eval_episodes; ++k) {
-      EpisodeRecord rec = episodes.run(false, k, s.eval_max_steps, -1);
-      steps += rec.steps;
-      progress.update(k + 1, steps, rec.episode_return);
-      if (k < options.render_episodes) {
-        std::string png = render_png(env.get(), env_name);
-        if (!png.empty())
-          out.renders.emplace_back("eval-" + std::to_string(k) + ".png", std::move(png));
+bool Run::resume() {
+  auto c = read_checkpoint(options_.checkpoint_dir);
+  if (!c) return false;
+  check_same_run(*c, run_mark(out_, s_.seed), checkpoint_path(options_.checkpoint_dir));
+  load_agent_state(agent_.get(), c->agent_state, agent_name_);
+  out_.episodes = std::move(c->episodes);
+  episode_ = c->next_episode;
+  steps_ = c->steps;
+  wall_before_ = c->wall_seconds;
+  return true;
+}
+
+void Run::finish_episode(EpisodeRecord rec) {
+  const auto m = episode_metrics(env_.get(), env_name_);
+  if (m.size() != out_.metric_names.size())
+    throw PluginError(env_name_ + ": episode_metrics changed its number of metrics");
+  for (const auto& x : m) rec.metrics.push_back(x.value);
+  out_.episodes.push_back(std::move(rec));
+}
+
+bool Run::train() {
+  const bool by_steps = s_.train_steps >= 0;
+  auto training_left = [&] { return by_steps ? steps_ < s_.train_steps : episode_ < s_.train_episodes; };
+  Checkpointer checkpoints(options_, run_mark(out_, s_.seed), steps_);
+  Progress progress(options_.progress, "train", by_steps ? s_.train_steps : s_.train_episodes,
+                    by_steps);
+  RecentReturns recent;
+  for (const auto& e : out_.episodes) recent.add(e.episode_return);
+  const auto start = Clock::now();
+  while (training_left()) {
+    EpisodeRecord rec =
+        episodes_->run(true, episode_, s_.train_max_steps, by_steps ? s_.train_steps - steps_ : -1);
+    ++episode_;
+    steps_ += rec.steps;
+    recent.add(rec.episode_return);
+    finish_episode(std::move(rec));
+    progress.update(episode_, steps_, recent.mean());
+    if (checkpoints.due(steps_)) {
+      checkpoints.write(*this, wall_before_ + seconds_since(start));
+      if (checkpoints.halt() && training_left()) {
+        progress.finish();
+        return false;
       }
-      finish_episode(std::move(rec));
     }
-    progress.finish();
-    const double wall =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    out.eval = summarise(out.episodes, false, metric_count, wall);
   }
-  read_tabular_values(agent.get(), agent_name, out);
-  return out;
+  progress.finish();
+  if (checkpoints.final_due(steps_)) checkpoints.write(*this, wall_before_ + seconds_since(start));
+  out_.train =
+      summarise(out_.episodes, true, out_.metric_names.size(), wall_before_ + seconds_since(start));
+  out_.train_last_mean_return = last_mean_return(out_.episodes, out_.train.episodes);
+  read_agent_metrics(agent_.get(), agent_name_, out_);
+  return true;
+}
+
+void Run::evaluate() {
+  Progress progress(options_.progress, "eval", s_.eval_episodes, false);
+  const auto start = Clock::now();
+  int64_t steps = 0;
+  for (int64_t k = 0; k < s_.eval_episodes; ++k) {
+    EpisodeRecord rec = episodes_->run(false, k, s_.eval_max_steps, -1);
+    steps += rec.steps;
+    progress.update(k + 1, steps, rec.episode_return);
+    if (k < options_.render_episodes) {
+      std::string png = render_png(env_.get(), env_name_);
+      if (!png.empty()) out_.renders.emplace_back("eval-" + std::to_string(k) + ".png", std::move(png));
+    }
+    finish_episode(std::move(rec));
+  }
+  progress.finish();
+  out_.eval = summarise(out_.episodes, false, out_.metric_names.size(), seconds_since(start));
+  read_tabular_values(agent_.get(), agent_name_, out_);
+}
+
+RunResult Run::result() && { return std::move(out_); }
+
+RunResult run_scenario(const Scenario& s, Registry& registry, const RunOptions& options) {
+  Run run(s, registry, options);
+  if (options.resume) run.resume();
+  if (!run.train())
+    throw Halted("halted after the checkpoint at training step " + std::to_string(run.train_steps()) +
+                 " (" + std::to_string(run.train_episodes()) + " episodes)");
+  run.evaluate();
+  return std::move(run).result();
 }
 
 std::vector<std::pair<std::string, double>> figures(const RunResult& r) {

@@ -1,6 +1,7 @@
 // rl/host/runner.hpp — runs a scenario: train, evaluate, collect results.
 #pragma once
 
+#include <rl/host/episodes.hpp>
 #include <rl/host/registry.hpp>
 #include <rl/host/scenario.hpp>
 
@@ -16,14 +17,6 @@
 namespace rl::host {
 
 class AgentSource;
-
-struct EpisodeRecord {
-  bool training;
-  int64_t index;
-  int64_t steps;
-  double episode_return;
-  std::vector<double> metrics;  // in RunResult::metric_names order
-};
 
 struct PhaseSummary {
   int64_t episodes = 0;
@@ -74,7 +67,8 @@ class Halted : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// Throws UsageError for scenario problems, PluginError for plugin failures.
+// Runs the scenario (through rl::host::Run, rl/host/run.hpp). Throws
+// UsageError for scenario problems, PluginError for plugin failures.
 RunResult run_scenario(const Scenario& scenario, Registry& registry, const RunOptions& options);
 
 // Every figure an expectation may name, computed from the result.
