@@ -115,6 +115,102 @@ PluginChoice plugin_choice(const toml::table& root, const std::string& section,
   return c;
 }
 
+// train.seeds: distinct non-negative integers, at least one.
+std::vector<uint64_t> read_seeds(const toml::node& n, const std::string& f) {
+  const toml::array* a = n.as_array();
+  if (a == nullptr || a->empty())
+    throw UsageError(location(n, f) + ": train.seeds must be a non-empty list of integers");
+  std::vector<uint64_t> seeds;
+  for (const auto& e : *a) {
+    auto v = e.value_exact<int64_t>();
+    if (!v || *v < 0)
+      throw UsageError(location(e, f) + ": train.seeds must hold non-negative integers");
+    for (uint64_t seen : seeds)
+      if (seen == static_cast<uint64_t>(*v))
+        throw UsageError(location(e, f) + ": seed " + std::to_string(*v) + " is listed twice");
+    seeds.push_back(static_cast<uint64_t>(*v));
+  }
+  return seeds;
+}
+
+void read_train(const toml::table& t, Scenario& s, const std::string& f) {
+  check_keys(t, "train", {"episodes", "steps", "max_steps_per_episode", "seed", "seeds"}, f);
+  s.train_episodes = get_int(t, "episodes", "train", f, 0, 0);
+  s.train_steps = get_int(t, "steps", "train", f, -1, 0);
+  if (t.get("episodes") && t.get("steps"))
+    throw UsageError(location(*t.get("steps"), f) +
+                     ": give either train.episodes or train.steps, not both");
+  s.train_max_steps = get_int(t, "max_steps_per_episode", "train", f, 1000, 1);
+  s.seed = static_cast<uint64_t>(get_int(t, "seed", "train", f, 0, 0));
+  if (const toml::node* n = t.get("seeds")) s.seeds = read_seeds(*n, f);
+}
+
+// After read_train: eval.max_steps_per_episode defaults to train's.
+void read_eval(const toml::table& t, Scenario& s, const std::string& f) {
+  check_keys(t, "eval", {"episodes", "max_steps_per_episode"}, f);
+  s.eval_episodes = get_int(t, "episodes", "eval", f, 0, 0);
+  s.eval_max_steps = get_int(t, "max_steps_per_episode", "eval", f, s.train_max_steps, 1);
+}
+
+void read_run(const toml::table& t, Scenario& s, const std::string& f) {
+  check_keys(t, "run", {"isolation"}, f);
+  const std::string isolation = get_string(t, "isolation", "run", f, false);
+  if (t.get("isolation") != nullptr && isolation != "none" && isolation != "process")
+    throw UsageError(location(*t.get("isolation"), f) + ": run.isolation = \"" + isolation +
+                     "\" is not allowed; use \"none\" (load the agent into the host) or "
+                     "\"process\" (run it in a sandboxed worker)");
+  s.isolate_agent = isolation == "process";
+}
+
+// The figure must be known (or a metric), its bounds a table of min, max,
+// per_seed and min_seeds.
+void check_figure(const Expectation& e) {
+  const bool metric =
+      e.figure.rfind("eval.metrics.", 0) == 0 || e.figure.rfind("train.metrics.", 0) == 0;
+  bool known = metric;
+  for (const auto& k : known_figures()) known = known || k == e.figure;
+  if (!known)
+    throw UsageError(e.where + ": unknown figure '" + e.figure + "' in [expect]" +
+                     did_you_mean(e.figure, known_figures()) + "; known: " +
+                     join(known_figures(), ", ") + ", eval.metrics.<name>, train.metrics.<name>");
+}
+
+// One entry of [expect]: `figure = { min = ..., max = ..., per_seed, min_seeds }`.
+Expectation read_expectation(const toml::key& key, const toml::node& value, const std::string& f) {
+  Expectation e;
+  e.figure = std::string(key.str());
+  e.where = location(value, f);
+  check_figure(e);
+  const toml::table* bounds = value.as_table();
+  if (bounds == nullptr)
+    throw UsageError(e.where + ": expect.\"" + e.figure +
+                     "\" must be a table such as { min = 0.7 } or { min = 0.9, max = 1.1 }");
+  check_keys(*bounds, "expect.\"" + e.figure + "\"", {"min", "max", "per_seed", "min_seeds"}, f);
+  if (const toml::node* b = bounds->get("per_seed")) {
+    auto v = b->value_exact<bool>();
+    if (!v) throw UsageError(location(*b, f) + ": per_seed must be true or false");
+    e.per_seed = *v;
+  }
+  if (const toml::node* b = bounds->get("min_seeds")) {
+    auto v = b->value_exact<int64_t>();
+    if (!v || *v < 1) throw UsageError(location(*b, f) + ": min_seeds must be an integer >= 1");
+    e.min_seeds = *v;
+    e.per_seed = true;
+  }
+  for (const char* which : {"min", "max"}) {
+    const toml::node* b = bounds->get(which);
+    if (b == nullptr) continue;
+    std::optional<double> x;
+    if (auto i = b->value_exact<int64_t>()) x = static_cast<double>(*i);
+    if (auto d = b->value_exact<double>()) x = *d;
+    if (!x) throw UsageError(location(*b, f) + ": " + which + " must be a number");
+    (std::string(which) == "min" ? e.min : e.max) = *x;
+  }
+  if (!e.min && !e.max)
+    throw UsageError(e.where + ": expect.\"" + e.figure + "\" needs min, max or both");
+  return e;
+}
+
 }  // namespace
 
 const std::vector<std::string>& known_figures() {
@@ -155,88 +251,11 @@ Scenario load_scenario(const std::string& path, const std::vector<Override>& ove
   s.description = get_string(s.root, "description", "", f, false);
   s.env = plugin_choice(s.root, "env", f);
   s.agent = plugin_choice(s.root, "agent", f);
-
-  if (const toml::table* t = table_at(s.root, "train", f, false)) {
-    check_keys(*t, "train", {"episodes", "steps", "max_steps_per_episode", "seed", "seeds"}, f);
-    s.train_episodes = get_int(*t, "episodes", "train", f, 0, 0);
-    s.train_steps = get_int(*t, "steps", "train", f, -1, 0);
-    if (t->get("episodes") && t->get("steps"))
-      throw UsageError(location(*t->get("steps"), f) +
-                       ": give either train.episodes or train.steps, not both");
-    s.train_max_steps = get_int(*t, "max_steps_per_episode", "train", f, 1000, 1);
-    s.seed = static_cast<uint64_t>(get_int(*t, "seed", "train", f, 0, 0));
-    if (const toml::node* n = t->get("seeds")) {
-      const toml::array* a = n->as_array();
-      if (a == nullptr || a->empty())
-        throw UsageError(location(*n, f) + ": train.seeds must be a non-empty list of integers");
-      for (const auto& e : *a) {
-        auto v = e.value_exact<int64_t>();
-        if (!v || *v < 0)
-          throw UsageError(location(e, f) + ": train.seeds must hold non-negative integers");
-        for (uint64_t seen : s.seeds)
-          if (seen == static_cast<uint64_t>(*v))
-            throw UsageError(location(e, f) + ": seed " + std::to_string(*v) + " is listed twice");
-        s.seeds.push_back(static_cast<uint64_t>(*v));
-      }
-    }
-  }
-  if (const toml::table* t = table_at(s.root, "eval", f, false)) {
-    check_keys(*t, "eval", {"episodes", "max_steps_per_episode"}, f);
-    s.eval_episodes = get_int(*t, "episodes", "eval", f, 0, 0);
-    s.eval_max_steps = get_int(*t, "max_steps_per_episode", "eval", f, s.train_max_steps, 1);
-  }
-  if (const toml::table* t = table_at(s.root, "run", f, false)) {
-    check_keys(*t, "run", {"isolation"}, f);
-    const std::string isolation = get_string(*t, "isolation", "run", f, false);
-    if (t->get("isolation") != nullptr && isolation != "none" && isolation != "process")
-      throw UsageError(location(*t->get("isolation"), f) + ": run.isolation = \"" + isolation +
-                       "\" is not allowed; use \"none\" (load the agent into the host) or "
-                       "\"process\" (run it in a sandboxed worker)");
-    s.isolate_agent = isolation == "process";
-  }
-  if (const toml::table* t = table_at(s.root, "expect", f, false)) {
-    for (const auto& [key, value] : *t) {
-      Expectation e;
-      e.figure = std::string(key.str());
-      e.where = location(value, f);
-      const bool metric = e.figure.rfind("eval.metrics.", 0) == 0 ||
-                          e.figure.rfind("train.metrics.", 0) == 0;
-      bool known = metric;
-      for (const auto& k : known_figures()) known = known || k == e.figure;
-      if (!known)
-        throw UsageError(e.where + ": unknown figure '" + e.figure + "' in [expect]" +
-                         did_you_mean(e.figure, known_figures()) + "; known: " +
-                         join(known_figures(), ", ") + ", eval.metrics.<name>, train.metrics.<name>");
-      const toml::table* bounds = value.as_table();
-      if (bounds == nullptr)
-        throw UsageError(e.where + ": expect.\"" + e.figure +
-                         "\" must be a table such as { min = 0.7 } or { min = 0.9, max = 1.1 }");
-      check_keys(*bounds, "expect.\"" + e.figure + "\"", {"min", "max", "per_seed", "min_seeds"}, f);
-      if (const toml::node* b = bounds->get("per_seed")) {
-        auto v = b->value_exact<bool>();
-        if (!v) throw UsageError(location(*b, f) + ": per_seed must be true or false");
-        e.per_seed = *v;
-      }
-      if (const toml::node* b = bounds->get("min_seeds")) {
-        auto v = b->value_exact<int64_t>();
-        if (!v || *v < 1) throw UsageError(location(*b, f) + ": min_seeds must be an integer >= 1");
-        e.min_seeds = *v;
-        e.per_seed = true;
-      }
-      for (const char* which : {"min", "max"}) {
-        const toml::node* b = bounds->get(which);
-        if (b == nullptr) continue;
-        std::optional<double> x;
-        if (auto i = b->value_exact<int64_t>()) x = static_cast<double>(*i);
-        if (auto d = b->value_exact<double>()) x = *d;
-        if (!x) throw UsageError(location(*b, f) + ": " + which + " must be a number");
-        (std::string(which) == "min" ? e.min : e.max) = *x;
-      }
-      if (!e.min && !e.max)
-        throw UsageError(e.where + ": expect.\"" + e.figure + "\" needs min, max or both");
-      s.expect.push_back(std::move(e));
-    }
-  }
+  if (const toml::table* t = table_at(s.root, "train", f, false)) read_train(*t, s, f);
+  if (const toml::table* t = table_at(s.root, "eval", f, false)) read_eval(*t, s, f);
+  if (const toml::table* t = table_at(s.root, "run", f, false)) read_run(*t, s, f);
+  if (const toml::table* t = table_at(s.root, "expect", f, false))
+    for (const auto& [key, value] : *t) s.expect.push_back(read_expectation(key, value, f));
   return s;
 }
 

@@ -49,6 +49,123 @@ struct Row {
   bool passed = false;
 };
 
+// A submission's runs of one scenario, and what they say together.
+struct ScenarioRuns {
+  std::vector<const GradeRun*> runs;
+  std::string verdict = "ok";  // the worst
+  bool nondeterministic = false;
+  double wall = 0;
+  bool all_ok() const { return !runs.empty() && verdict == "ok" && !nondeterministic; }
+};
+
+// Collects the runs of `sc`, adding a note for each that went wrong.
+ScenarioRuns collect(const ScenarioInfo& sc, const std::vector<GradeRun>& runs, std::string& notes) {
+  ScenarioRuns m;
+  for (const auto& r : runs)
+    if (r.scenario == sc.name) m.runs.push_back(&r);
+  for (const auto* r : m.runs) {
+    if (verdict_rank(r->verdict) < verdict_rank(m.verdict)) m.verdict = r->verdict;
+    m.nondeterministic = m.nondeterministic || r->nondeterministic;
+    m.wall += r->wall_seconds;
+    if (r->verdict != "ok")
+      notes += "- " + sc.name + ", seed " + std::to_string(r->seed) + ": **" + r->verdict +
+               "**: " + cell(r->message) + "\n";
+    else if (r->nondeterministic)
+      notes += "- " + sc.name + ", seed " + std::to_string(r->seed) +
+               ": **nondeterministic**: two runs with the same seed gave different results\n";
+  }
+  return m;
+}
+
+// Expectation `i` across the seeds: per seed (enough seeds pass) or on the
+// mean (every seed has the figure).
+Row check_row(const ScenarioRuns& m, size_t i) {
+  const GradeCheck& c0 = m.runs.front()->checks[i];
+  Row row;
+  row.metric = c0.figure;
+  row.threshold = threshold_text(c0);
+  row.min = c0.min;
+  row.max = c0.max;
+  if (c0.per_seed) {
+    int64_t ok = 0;
+    for (const auto* r : m.runs) ok += i < r->checks.size() && r->checks[i].passed;
+    const int64_t need = c0.min_seeds.value_or(static_cast<int64_t>(m.runs.size()));
+    row.value = std::to_string(ok) + " of " + std::to_string(m.runs.size()) + " seeds";
+    row.threshold += " (" + std::to_string(need) + " seeds)";
+    row.passed = ok >= need;
+  } else {
+    double total = 0;
+    bool complete = true;
+    for (const auto* r : m.runs) {
+      if (i < r->checks.size() && r->checks[i].value)
+        total += *r->checks[i].value;
+      else
+        complete = false;
+    }
+    if (complete) {
+      row.mean = total / static_cast<double>(m.runs.size());
+      row.value = format_number(*row.mean);
+      row.passed = (!c0.min || *row.mean >= *c0.min) && (!c0.max || *row.mean <= *c0.max);
+    } else {
+      row.value = "-";
+    }
+  }
+  row.passed = row.passed && m.all_ok();
+  return row;
+}
+
+std::vector<Row> rows_of(const ScenarioRuns& m) {
+  std::vector<Row> rows;
+  const size_t n_checks = m.runs.empty() ? 0 : m.runs.front()->checks.size();
+  for (size_t i = 0; i < n_checks; ++i) rows.push_back(check_row(m, i));
+  if (rows.empty()) rows.push_back({"(no expectations)", "-", "-", {}, {}, {}, m.all_ok()});
+  return rows;
+}
+
+json row_json(const Row& row) {
+  json x;
+  x["metric"] = row.metric;
+  x["min"] = row.min ? json(*row.min) : json(nullptr);
+  x["max"] = row.max ? json(*row.max) : json(nullptr);
+  x["threshold"] = row.threshold;
+  x["value"] = row.value;
+  x["passed"] = row.passed;
+  return x;
+}
+
+std::string row_md(const ScenarioInfo& sc, const ScenarioRuns& m, const Row& row) {
+  return "| " + cell(sc.name) + " | " + seeds_text(sc.seeds) + " | " + cell(row.metric) + " | " +
+         row.threshold + " | " + row.value + " | " + (row.passed ? "pass" : "**FAIL**") + " | " +
+         m.verdict + (m.nondeterministic ? ", nondeterministic" : "") + " | " +
+         seconds_text(m.wall) + " |\n";
+}
+
+// The report's scenario entry (and its table rows in `md`), counted in `sum`.
+json scenario_json(const ScenarioInfo& sc, const ScenarioRuns& m, std::string& md,
+                   SubmissionSummary& sum) {
+  json js;
+  js["scenario"] = sc.name;
+  js["seeds"] = sc.seeds;
+  js["verdict"] = m.verdict;
+  js["nondeterministic"] = m.nondeterministic;
+  js["wall_seconds"] = number(m.wall);
+  json jrows = json::array();
+  bool scenario_passed = true;
+  for (const auto& row : rows_of(m)) {
+    jrows.push_back(row_json(row));
+    md += row_md(sc, m, row);
+    ++sum.rows;
+    sum.rows_passed += row.passed;
+    scenario_passed = scenario_passed && row.passed;
+  }
+  js["rows"] = jrows;
+  js["passed"] = scenario_passed;
+  if (verdict_rank(m.verdict) < verdict_rank(sum.worst_verdict)) sum.worst_verdict = m.verdict;
+  sum.nondeterministic = sum.nondeterministic || m.nondeterministic;
+  sum.wall_seconds += m.wall;
+  return js;
+}
+
 }  // namespace
 
 std::string seconds_text(double s) {
@@ -79,95 +196,8 @@ SubmissionSummary write_submission_report(const std::string& dir, const std::str
       "\n\n| scenario | seeds | metric | threshold | value | result | verdict | time |\n"
       "| --- | --- | --- | --- | --- | --- | --- | --- |\n";
   std::string notes;
-  for (const auto& sc : scenarios) {
-    std::vector<const GradeRun*> mine;
-    for (const auto& r : runs)
-      if (r.scenario == sc.name) mine.push_back(&r);
-    std::string verdict = "ok";
-    bool nondeterministic = false;
-    double wall = 0;
-    for (const auto* r : mine) {
-      if (verdict_rank(r->verdict) < verdict_rank(verdict)) verdict = r->verdict;
-      nondeterministic = nondeterministic || r->nondeterministic;
-      wall += r->wall_seconds;
-      if (r->verdict != "ok")
-        notes += "- " + sc.name + ", seed " + std::to_string(r->seed) + ": **" + r->verdict +
-                 "**: " + cell(r->message) + "\n";
-      else if (r->nondeterministic)
-        notes += "- " + sc.name + ", seed " + std::to_string(r->seed) +
-                 ": **nondeterministic**: two runs with the same seed gave different results\n";
-    }
-    const bool all_ok = !mine.empty() && verdict == "ok" && !nondeterministic;
-    std::vector<Row> rows;
-    const size_t n_checks = mine.empty() ? 0 : mine.front()->checks.size();
-    for (size_t i = 0; i < n_checks; ++i) {
-      const GradeCheck& c0 = mine.front()->checks[i];
-      Row row;
-      row.metric = c0.figure;
-      row.threshold = threshold_text(c0);
-      row.min = c0.min;
-      row.max = c0.max;
-      if (c0.per_seed) {
-        int64_t ok = 0;
-        for (const auto* r : mine) ok += i < r->checks.size() && r->checks[i].passed;
-        const int64_t need = c0.min_seeds.value_or(static_cast<int64_t>(mine.size()));
-        row.value = std::to_string(ok) + " of " + std::to_string(mine.size()) + " seeds";
-        row.threshold += " (" + std::to_string(need) + " seeds)";
-        row.passed = ok >= need;
-      } else {
-        double total = 0;
-        bool complete = true;
-        for (const auto* r : mine) {
-          if (i < r->checks.size() && r->checks[i].value)
-            total += *r->checks[i].value;
-          else
-            complete = false;
-        }
-        if (complete) {
-          row.mean = total / static_cast<double>(mine.size());
-          row.value = format_number(*row.mean);
-          row.passed = (!c0.min || *row.mean >= *c0.min) && (!c0.max || *row.mean <= *c0.max);
-        } else {
-          row.value = "-";
-        }
-      }
-      row.passed = row.passed && all_ok;
-      rows.push_back(row);
-    }
-    if (rows.empty()) rows.push_back({"(no expectations)", "-", "-", {}, {}, {}, all_ok});
-
-    json js;
-    js["scenario"] = sc.name;
-    js["seeds"] = sc.seeds;
-    js["verdict"] = verdict;
-    js["nondeterministic"] = nondeterministic;
-    js["wall_seconds"] = number(wall);
-    json jrows = json::array();
-    bool scenario_passed = true;
-    for (const auto& row : rows) {
-      json x;
-      x["metric"] = row.metric;
-      x["min"] = row.min ? json(*row.min) : json(nullptr);
-      x["max"] = row.max ? json(*row.max) : json(nullptr);
-      x["threshold"] = row.threshold;
-      x["value"] = row.value;
-      x["passed"] = row.passed;
-      jrows.push_back(x);
-      md += "| " + cell(sc.name) + " | " + seeds_text(sc.seeds) + " | " + cell(row.metric) + " | " +
-            row.threshold + " | " + row.value + " | " + (row.passed ? "pass" : "**FAIL**") + " | " +
-            verdict + (nondeterministic ? ", nondeterministic" : "") + " | " + seconds_text(wall) +
-            " |\n";
-      ++sum.rows;
-      sum.rows_passed += row.passed;
-      scenario_passed = scenario_passed && row.passed;
-    }
-    js["rows"] = jrows;
-    js["passed"] = scenario_passed;
-    scenario_list.push_back(js);
-    if (verdict_rank(verdict) < verdict_rank(sum.worst_verdict)) sum.worst_verdict = verdict;
-    sum.nondeterministic = sum.nondeterministic || nondeterministic;
-    sum.wall_seconds += wall;
-  }
+  for (const auto& sc : scenarios)
+    scenario_list.push_back(scenario_json(sc, collect(sc, runs, notes), md, sum));
   sum.passed = sum.rows > 0 && sum.rows == sum.rows_passed;
   j["passed"] = sum.passed;
   j["scenarios"] = scenario_list;

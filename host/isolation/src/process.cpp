@@ -1,6 +1,7 @@
 #include "process.hpp"
 
 #include "futex.hpp"
+#include "worker_contract.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -71,53 +72,78 @@ bool WorkerProcess::start(const std::string& worker_path, const std::string& plu
   limits_ = config.limits;
   started_ns_ = monotonic_ns();
   run_deadline_ns_ = deadline_after(limits_.run_seconds);
-  auto fail = [&](Verdict v, const std::string& m) {
-    outcome_.verdict = v;
-    outcome_.message = m;
-    dead_ = true;
-    finish_times();
-    return false;
-  };
   const int plugin = ::open(plugin_path.c_str(), O_RDONLY | O_CLOEXEC);
-  if (plugin < 0) return fail(Verdict::load_error, "cannot open '" + plugin_path + "': " + std::strerror(errno));
+  if (plugin < 0)
+    return fail_start(Verdict::load_error,
+                      "cannot open '" + plugin_path + "': " + std::strerror(errno));
   const int plugin_fd = high_fd(plugin);
+  std::string error;
+  int control_w = -1, status_w = -1;
+  if (!map_call_block(layout, error) || !open_channels(control_w, status_w, error)) {
+    ::close(plugin_fd);
+    return fail_start(Verdict::internal_error, error);
+  }
+  const int rc = spawn(worker_path, control_w, status_w, plugin_fd);
+  if (rc != 0) {
+    pid_ = -1;
+    return fail_start(Verdict::internal_error,
+                      "cannot start the worker '" + worker_path + "': " + std::strerror(rc));
+  }
+  return configure(std::move(config));
+}
 
+bool WorkerProcess::fail_start(Verdict verdict, const std::string& message) {
+  outcome_.verdict = verdict;
+  outcome_.message = message;
+  dead_ = true;
+  finish_times();
+  return false;
+}
+
+bool WorkerProcess::map_call_block(const wire::ShmLayout& layout, std::string& error) {
   shm_size_ = layout.size();
   memfd_ = ::memfd_create("rl-agent-calls", MFD_CLOEXEC | MFD_ALLOW_SEALING);
   if (memfd_ < 0 || ::ftruncate(memfd_, static_cast<off_t>(shm_size_)) != 0 ||
       ::fcntl(memfd_, F_ADD_SEALS, F_SEAL_SHRINK | F_SEAL_GROW | F_SEAL_SEAL) != 0) {
-    ::close(plugin_fd);
-    return fail(Verdict::internal_error, std::string("shared memory: ") + std::strerror(errno));
+    error = std::string("shared memory: ") + std::strerror(errno);
+    return false;
   }
   memfd_ = high_fd(memfd_);
   void* shm = ::mmap(nullptr, shm_size_, PROT_READ | PROT_WRITE, MAP_SHARED, memfd_, 0);
   if (shm == MAP_FAILED) {
-    ::close(plugin_fd);
-    return fail(Verdict::internal_error, std::string("mmap: ") + std::strerror(errno));
+    error = std::string("mmap: ") + std::strerror(errno);
+    return false;
   }
   shm_ = static_cast<uint8_t*>(shm);
   block_ = new (shm_) wire::CallBlock{};
+  return true;
+}
 
+bool WorkerProcess::open_channels(int& control_w, int& status_w, std::string& error) {
   int control[2], status[2];
   if (::socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, control) != 0 ||
       ::socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, status) != 0) {
-    ::close(plugin_fd);
-    return fail(Verdict::internal_error, std::string("socketpair: ") + std::strerror(errno));
+    error = std::string("socketpair: ") + std::strerror(errno);
+    return false;
   }
   control_ = high_fd(control[0]);
   status_ = high_fd(status[0]);
-  const int control_w = high_fd(control[1]);
-  const int status_w = high_fd(status[1]);
+  control_w = high_fd(control[1]);
+  status_w = high_fd(status[1]);
+  return true;
+}
 
+int WorkerProcess::spawn(const std::string& worker_path, int control_w, int status_w,
+                         int plugin_fd) {
   posix_spawn_file_actions_t fa;
   posix_spawn_file_actions_init(&fa);
   posix_spawn_file_actions_addopen(&fa, 0, "/dev/null", O_RDONLY, 0);
   posix_spawn_file_actions_addopen(&fa, 1, "/dev/null", O_WRONLY, 0);
   posix_spawn_file_actions_addopen(&fa, 2, "/dev/null", O_WRONLY, 0);
-  posix_spawn_file_actions_adddup2(&fa, control_w, 3);
-  posix_spawn_file_actions_adddup2(&fa, memfd_, 4);
-  posix_spawn_file_actions_adddup2(&fa, status_w, 5);
-  posix_spawn_file_actions_adddup2(&fa, plugin_fd, 6);
+  posix_spawn_file_actions_adddup2(&fa, control_w, worker::kControlFd);
+  posix_spawn_file_actions_adddup2(&fa, memfd_, worker::kShmFd);
+  posix_spawn_file_actions_adddup2(&fa, status_w, worker::kStatusFd);
+  posix_spawn_file_actions_adddup2(&fa, plugin_fd, worker::kPluginFd);
   posix_spawnattr_t attr;
   posix_spawnattr_init(&attr);
   sigset_t none, all;
@@ -125,7 +151,8 @@ bool WorkerProcess::start(const std::string& worker_path, const std::string& plu
   sigfillset(&all);
   posix_spawnattr_setsigmask(&attr, &none);
   posix_spawnattr_setsigdefault(&attr, &all);
-  posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETSID | POSIX_SPAWN_SETSIGMASK | POSIX_SPAWN_SETSIGDEF);
+  posix_spawnattr_setflags(&attr,
+                           POSIX_SPAWN_SETSID | POSIX_SPAWN_SETSIGMASK | POSIX_SPAWN_SETSIGDEF);
   char* argv[] = {const_cast<char*>(worker_path.c_str()), nullptr};
   char* envp[] = {nullptr};
   const int rc = ::posix_spawn(&pid_, worker_path.c_str(), &fa, &attr, argv, envp);
@@ -134,11 +161,10 @@ bool WorkerProcess::start(const std::string& worker_path, const std::string& plu
   ::close(control_w);
   ::close(status_w);
   ::close(plugin_fd);
-  if (rc != 0) {
-    pid_ = -1;
-    return fail(Verdict::internal_error, "cannot start the worker '" + worker_path + "': " + std::strerror(rc));
-  }
+  return rc;
+}
 
+bool WorkerProcess::configure(wire::Config config) {
   config.uid = ::geteuid() == 0 ? next_uid() : ::geteuid();
   config.shm_size = shm_size_;
   if (!wire::send_frame(control_, wire::Msg::config, wire::encode_config(config))) {
@@ -334,7 +360,7 @@ void WorkerProcess::record_exit(const wire::ExitReport& r, const char* phase) {
     v = Verdict::memory_limit;
     m = "ran out of its memory cap of " + std::to_string(limits_.memory_bytes >> 20) + " MiB" + during +
         " (peak resident " + std::to_string(r.peak_rss_bytes >> 20) + " MiB)";
-  } else if (r.exited && r.code == 0 && phase != nullptr &&
+  } else if (r.exited && r.code == worker::kExitClean && phase != nullptr &&
              (std::strcmp(phase, "shutdown") == 0 || std::strcmp(phase, "inspection") == 0)) {
     return;  // a clean end
   } else if (r.exited) {

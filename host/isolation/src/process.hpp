@@ -46,6 +46,12 @@ class WorkerProcess {
   uint64_t peak_virtual_bytes() const;
 
  private:
+  // The steps of start().
+  bool fail_start(Verdict verdict, const std::string& message);
+  bool map_call_block(const wire::ShmLayout& layout, std::string& error);
+  bool open_channels(int& control_w, int& status_w, std::string& error);
+  int spawn(const std::string& worker_path, int control_w, int status_w, int plugin_fd);
+  bool configure(wire::Config config);
   void record_exit(const wire::ExitReport& r, const char* phase);
   bool read_report(wire::ExitReport& r, int64_t deadline_ns);
   void reap();

@@ -13,12 +13,12 @@ int main() {
   ::clearenv();
   wire::Msg type{};
   std::vector<uint8_t> bytes;
-  if (wire::recv_frame(worker::kControlFd, type, bytes, 0) != 1 || type != wire::Msg::config) return 90;
+  if (wire::recv_frame(worker::kControlFd, type, bytes, 0) != 1 || type != wire::Msg::config) return worker::kExitNoConfig;
   wire::Config config;
   try {
     config = wire::decode_config(bytes.data(), bytes.size());
   } catch (const std::exception&) {
-    return 91;
+    return worker::kExitBadConfig;
   }
   sandbox::Report report;
   report.ok("own session and process group; environment cleared; inherited descriptors closed");
@@ -32,11 +32,11 @@ int main() {
   report.ok(pid_ns ? "reaping: a PID namespace whose init is ours; all its processes die with it"
                    : "reaping: child subreaper, then every process of the worker's uid is killed");
   const pid_t init = ::fork();
-  if (init < 0) return 92;
+  if (init < 0) return worker::kExitForkInit;
   if (init == 0) worker::run_init(config, report, pid_ns);
   for (int fd = worker::kControlFd; fd <= worker::kPluginFd; ++fd) ::close(fd);
   int status = 0;
   while (::waitpid(init, &status, 0) < 0) {
   }
-  return WIFEXITED(status) ? WEXITSTATUS(status) : 93;
+  return WIFEXITED(status) ? WEXITSTATUS(status) : worker::kExitInitKilled;
 }

@@ -23,7 +23,7 @@ namespace {
 }
 
 void send_loaded(const wire::Loaded& l) {
-  if (!wire::send_frame(kControlFd, wire::Msg::loaded, wire::encode_loaded(l))) finish(96);
+  if (!wire::send_frame(kControlFd, wire::Msg::loaded, wire::encode_loaded(l))) finish(kExitSendFailed);
 }
 
 const char* or_empty(const char* s) { return s == nullptr ? "" : s; }
@@ -178,7 +178,7 @@ void serve_values(const rl_agent_t* agent, wire::ExtReply& reply, rl_error_t& er
 void serve_extension(const rl_agent_t* agent) {
   wire::Msg type{};
   std::vector<uint8_t> bytes;
-  if (wire::recv_frame(kControlFd, type, bytes, 0) != 1 || type != wire::Msg::ext_request) finish(98);
+  if (wire::recv_frame(kControlFd, type, bytes, 0) != 1 || type != wire::Msg::ext_request) finish(kExitProtocol);
   wire::ExtReply reply;
   rl_error_t err{};
   try {
@@ -220,32 +220,33 @@ void serve_extension(const rl_agent_t* agent) {
   }
   err.message[sizeof err.message - 1] = '\0';
   if (reply.status != RL_STATUS_OK) reply.message = err.message;
-  if (!wire::send_frame(kControlFd, wire::Msg::ext_reply, wire::encode_ext_reply(reply))) finish(96);
+  if (!wire::send_frame(kControlFd, wire::Msg::ext_reply, wire::encode_ext_reply(reply))) finish(kExitSendFailed);
 }
 
-}  // namespace
-
-void run_server(wire::Config& config, sandbox::Report& report, int init_pid) {
-  sandbox::set_limits(config.limits, report);
-  sandbox::install_seccomp(report, init_pid);
+// Sends the list of protections in force (and those missing) to the host.
+void send_protections(const sandbox::Report& report) {
   std::vector<std::string> lines = report.in_force;
   for (const auto& m : report.missing) lines.push_back("not in force: " + m);
-  if (!wire::send_frame(kControlFd, wire::Msg::protections, wire::encode_protections(lines))) finish(96);
+  if (!wire::send_frame(kControlFd, wire::Msg::protections, wire::encode_protections(lines)))
+    finish(kExitSendFailed);
+}
 
-  // From here on, the plugin's code runs in this process.
-  const rl_plugin_factory_t* factory = nullptr;
-  const wire::Loaded loaded = load(factory);
-  send_loaded(loaded);
-  if (!loaded.ok || config.mode == wire::Mode::inspect) finish(0);
-
+// The agent and what it was created with, which must outlive it.
+struct Instance {
   wire::ParamsStorage params;
   wire::SpaceStorage obs_space, act_space;
-  wire::decode_params(config.params, params);
-  wire::decode_space(config.observation_space, obs_space);
-  wire::decode_space(config.action_space, act_space);
-  static const rl_host_t host = {RL_ABI_VERSION_INIT, "rlhost", "isolated", nullptr, &host_extension,
-                                 &host_log};
   rl_agent_t* agent = nullptr;
+};
+
+// Creates the agent as the configuration says, with the environment's model
+// when the host sent one, and tells the host how it went: the status and
+// which extensions the agent offers. Ends the worker when creation failed.
+void create_agent(wire::Config& config, const rl_plugin_factory_t* factory, Instance& in) {
+  wire::decode_params(config.params, in.params);
+  wire::decode_space(config.observation_space, in.obs_space);
+  wire::decode_space(config.action_space, in.act_space);
+  static const rl_host_t host = {RL_ABI_VERSION_INIT, "rlhost", "isolated", nullptr,
+                                 &host_extension,     &host_log};
   rl_error_t err{};
   wire::Created created;
   static wire::EnvModel model;
@@ -256,15 +257,16 @@ void run_server(wire::Config& config, sandbox::Report& report, int init_pid) {
       env_model = &model;
     } catch (const std::exception& e) {
       model_ok = false;
-      std::snprintf(err.message, sizeof err.message, "the worker could not take the environment's model: %s",
-                    e.what());
+      std::snprintf(err.message, sizeof err.message,
+                    "the worker could not take the environment's model: %s", e.what());
     }
     std::vector<uint8_t>().swap(config.env_model);  // its address space goes back to the agent
   }
   if (model_ok)
-    created.status = factory->create_agent(factory, config.agent_id.c_str(), &params.view, &obs_space.view,
-                                           &act_space.view, &host, config.seed, &agent, &err);
-  if (created.status == RL_STATUS_OK && agent == nullptr) {
+    created.status = factory->create_agent(factory, config.agent_id.c_str(), &in.params.view,
+                                           &in.obs_space.view, &in.act_space.view, &host,
+                                           config.seed, &in.agent, &err);
+  if (created.status == RL_STATUS_OK && in.agent == nullptr) {
     created.status = RL_STATUS_INTERNAL;
     std::snprintf(err.message, sizeof err.message, "create_agent returned OK and no agent");
   }
@@ -272,81 +274,123 @@ void run_server(wire::Config& config, sandbox::Report& report, int init_pid) {
   created.message = err.message;
   created.asked_for_model = asked_for_model;
   if (created.status == RL_STATUS_OK) {
-    if (rl::host::find_extension<rl_agent_state_t>(*agent)) created.extensions |= wire::kHasState;
-    if (rl::host::find_extension<rl_agent_metrics_t>(*agent)) created.extensions |= wire::kHasMetrics;
-    if (rl::host::find_extension<rl_agent_tabular_values_t>(*agent)) created.extensions |= wire::kHasValues;
+    const rl_agent_t& a = *in.agent;
+    if (rl::host::find_extension<rl_agent_state_t>(a)) created.extensions |= wire::kHasState;
+    if (rl::host::find_extension<rl_agent_metrics_t>(a)) created.extensions |= wire::kHasMetrics;
+    if (rl::host::find_extension<rl_agent_tabular_values_t>(a))
+      created.extensions |= wire::kHasValues;
   }
-  if (!wire::send_frame(kControlFd, wire::Msg::created, wire::encode_created(created))) finish(96);
-  if (created.status != RL_STATUS_OK) finish(0);
+  if (!wire::send_frame(kControlFd, wire::Msg::created, wire::encode_created(created)))
+    finish(kExitSendFailed);
+  if (created.status != RL_STATUS_OK) finish(kExitClean);
+}
 
+// The shared memory of the per-step calls: the call block, then the
+// observation, the action in (observe) and the action out (act).
+struct Calls {
+  wire::CallBlock* block;
+  wire::ShmLayout layout;
+  double *obs, *action_in, *action_out;
+};
+
+Calls map_calls(const wire::Config& config, const Instance& in) {
   void* shm = ::mmap(nullptr, config.shm_size, PROT_READ | PROT_WRITE, MAP_SHARED, kShmFd, 0);
-  if (shm == MAP_FAILED) finish(97);
-  auto* cb = static_cast<wire::CallBlock*>(shm);
-  wire::ShmLayout layout{obs_space.view.size, act_space.view.size};
+  if (shm == MAP_FAILED) finish(kExitMapFailed);
+  const wire::ShmLayout layout{in.obs_space.view.size, in.act_space.view.size};
   auto* base = static_cast<uint8_t*>(shm);
-  auto* obs = reinterpret_cast<double*>(base + layout.observation_offset());
-  auto* action_in = reinterpret_cast<double*>(base + layout.action_in_offset());
-  auto* action_out = reinterpret_cast<double*>(base + layout.action_out_offset());
+  return {static_cast<wire::CallBlock*>(shm), layout,
+          reinterpret_cast<double*>(base + layout.observation_offset()),
+          reinterpret_cast<double*>(base + layout.action_in_offset()),
+          reinterpret_cast<double*>(base + layout.action_out_offset())};
+}
 
-  // Calls are numbered from 1; the host may post the first one before we get here.
-  uint32_t last = 0;
-  for (;;) {
-    // Spin briefly (the next call usually comes within microseconds), then sleep.
-    uint32_t seq = last;
-    const int64_t t_spin = monotonic_ns();
-    for (unsigned i = 0;; ++i) {
+// Waits for the call after `last`: spins briefly (the next call usually
+// comes within microseconds), then yields, then sleeps on the futex.
+uint32_t wait_for_call(wire::CallBlock* cb, uint32_t last) {
+  uint32_t seq = last;
+  const int64_t t_spin = monotonic_ns();
+  for (unsigned i = 0;; ++i) {
+    seq = cb->request.load(std::memory_order_acquire);
+    if (seq != last) break;
+    if ((i & 63) != 63) {
+      cpu_relax();
+      continue;
+    }
+    const int64_t spent = monotonic_ns() - t_spin;
+    if (spent > 20000) ::sched_yield();
+    if (spent > 200000) {
+      cb->worker_sleeping.store(1, std::memory_order_seq_cst);
+      seq = cb->request.load(std::memory_order_seq_cst);
+      if (seq == last) futex_wait(&cb->request, last, -1);
+      cb->worker_sleeping.store(0, std::memory_order_relaxed);
       seq = cb->request.load(std::memory_order_acquire);
       if (seq != last) break;
-      if ((i & 63) != 63) {
-        cpu_relax();
-        continue;
-      }
-      const int64_t spent = monotonic_ns() - t_spin;
-      if (spent > 20000) ::sched_yield();
-      if (spent > 200000) {
-        cb->worker_sleeping.store(1, std::memory_order_seq_cst);
-        seq = cb->request.load(std::memory_order_seq_cst);
-        if (seq == last) futex_wait(&cb->request, last, -1);
-        cb->worker_sleeping.store(0, std::memory_order_relaxed);
-        seq = cb->request.load(std::memory_order_acquire);
-        if (seq != last) break;
-      }
     }
+  }
+  return seq;
+}
+
+// Makes the call in the call block on the agent; returns its status.
+rl_status_t call_agent(const Calls& c, const rl_agent_t* agent, wire::Op op, rl_error_t& err) {
+  wire::CallBlock* cb = c.block;
+  switch (op) {
+    case wire::Op::begin_episode: return agent->begin_episode(agent, cb->flag != 0, &err);
+    case wire::Op::act:
+      return agent->act(agent, c.obs, c.layout.obs, cb->flag != 0, c.action_out, c.layout.act,
+                        &err);
+    case wire::Op::observe: {
+      rl_transition_t t{};
+      t.action = c.action_in;
+      t.action_length = c.layout.act;
+      t.reward = cb->reward;
+      t.next_observation = c.obs;
+      t.observation_length = c.layout.obs;
+      t.terminated = cb->terminated != 0;
+      t.truncated = cb->truncated != 0;
+      return agent->observe(agent, &t, &err);
+    }
+    case wire::Op::end_episode: return agent->end_episode(agent, cb->flag, &err);
+    case wire::Op::destroy: agent->destroy(agent); return RL_STATUS_OK;
+    case wire::Op::control: serve_extension(agent); return RL_STATUS_OK;
+    default:
+      std::snprintf(err.message, sizeof err.message, "unknown call %u", cb->op);
+      return RL_STATUS_INTERNAL;
+  }
+}
+
+}  // namespace
+
+void run_server(wire::Config& config, sandbox::Report& report, int init_pid) {
+  sandbox::set_limits(config.limits, report);
+  sandbox::install_seccomp(report, init_pid);
+  send_protections(report);
+
+  // From here on, the plugin's code runs in this process.
+  const rl_plugin_factory_t* factory = nullptr;
+  const wire::Loaded loaded = load(factory);
+  send_loaded(loaded);
+  if (!loaded.ok || config.mode == wire::Mode::inspect) finish(kExitClean);
+
+  Instance in;
+  create_agent(config, factory, in);
+  const Calls calls = map_calls(config, in);
+  wire::CallBlock* cb = calls.block;
+  // Calls are numbered from 1; the host may post the first one before we get here.
+  rl_error_t err{};
+  for (uint32_t last = 0;;) {
+    const uint32_t seq = wait_for_call(cb, last);
     last = seq;
     err.message[0] = '\0';
-    rl_status_t status = RL_STATUS_OK;
     const auto op = static_cast<wire::Op>(cb->op);
-    switch (op) {
-      case wire::Op::begin_episode: status = agent->begin_episode(agent, cb->flag != 0, &err); break;
-      case wire::Op::act:
-        status = agent->act(agent, obs, layout.obs, cb->flag != 0, action_out, layout.act, &err);
-        break;
-      case wire::Op::observe: {
-        rl_transition_t t{};
-        t.action = action_in;
-        t.action_length = layout.act;
-        t.reward = cb->reward;
-        t.next_observation = obs;
-        t.observation_length = layout.obs;
-        t.terminated = cb->terminated != 0;
-        t.truncated = cb->truncated != 0;
-        status = agent->observe(agent, &t, &err);
-        break;
-      }
-      case wire::Op::end_episode: status = agent->end_episode(agent, cb->flag, &err); break;
-      case wire::Op::destroy: agent->destroy(agent); break;
-      case wire::Op::control: serve_extension(agent); break;
-      default:
-        status = RL_STATUS_INTERNAL;
-        std::snprintf(err.message, sizeof err.message, "unknown call %u", cb->op);
-    }
+    const rl_status_t status = call_agent(calls, in.agent, op, err);
     err.message[sizeof err.message - 1] = '\0';
     cb->reply.status = status;
-    if (status != RL_STATUS_OK) std::memcpy(cb->reply.message, err.message, std::strlen(err.message) + 1);
+    if (status != RL_STATUS_OK)
+      std::memcpy(cb->reply.message, err.message, std::strlen(err.message) + 1);
     cb->reply.call = seq;
     cb->response.store(seq, std::memory_order_seq_cst);
     if (cb->host_sleeping.load(std::memory_order_seq_cst)) futex_wake(&cb->response);
-    if (op == wire::Op::destroy) finish(0);
+    if (op == wire::Op::destroy) finish(kExitClean);
   }
 }
 

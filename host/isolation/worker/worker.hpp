@@ -7,16 +7,14 @@
 //     left in the namespace;
 //   server (pid 2): sets the rlimits and the seccomp filter, loads the plugin
 //     and serves the calls.
-// Descriptors: 3 control socket, 4 shared memory, 5 status socket (init
-// only), 6 the plugin file.
+// Descriptors and exit codes: ../src/worker_contract.hpp.
 #pragma once
 
 #include "../src/wire.hpp"
+#include "../src/worker_contract.hpp"
 #include "sandbox.hpp"
 
 namespace rl::isolation::worker {
-
-constexpr int kControlFd = 3, kShmFd = 4, kStatusFd = 5, kPluginFd = 6;
 
 [[noreturn]] void run_init(wire::Config& config, sandbox::Report& report, bool pid_namespace);
 [[noreturn]] void run_server(wire::Config& config, sandbox::Report& report, int init_pid);
