@@ -2,6 +2,7 @@
 #include "commands.hpp"
 
 #include <rl/host/errors.hpp>
+#include <rl/host/version.hpp>
 #include <rl/plugin.h>
 
 #include <cstdio>
@@ -62,7 +63,7 @@ int main(int argc, char** argv) {
       return args.done() ? host::kExitUsage : 0;
     }
     if (args.peek() == "--version") {
-      std::printf("rlhost 0.1.0 (plugin ABI %d.%d.%d)\n", RL_ABI_VERSION_MAJOR,
+      std::printf("rlhost %s (plugin ABI %d.%d.%d)\n", host::kVersion, RL_ABI_VERSION_MAJOR,
                   RL_ABI_VERSION_MINOR, RL_ABI_VERSION_PATCH);
       return 0;
     }

@@ -10,4 +10,3 @@ add_library(rl::grade ALIAS rl_grade)
 target_include_directories(rl_grade PUBLIC include PRIVATE src)
 target_link_libraries(rl_grade PUBLIC rl_host rl_isolation
                       PRIVATE rl_host_internal nlohmann_json::nlohmann_json)
-target_compile_definitions(rl_grade PRIVATE RL_HOST_VERSION="${PROJECT_VERSION}")

@@ -1,5 +1,6 @@
 #include <rl/host/calls.hpp>
 #include <rl/host/host_services.hpp>
+#include <rl/host/version.hpp>
 
 #include <cstdio>
 #include <cstring>
@@ -7,7 +8,6 @@
 namespace rl::host {
 
 HostServices::HostServices() {
-  static const char* const kVersion = "0.1.0";
   host_.abi_version = RL_ABI_VERSION_INIT;
   host_.name = "rlhost";
   host_.version = kVersion;

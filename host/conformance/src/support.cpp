@@ -7,6 +7,7 @@
 #include <limits>
 #include <rl/host/calls.hpp>
 #include <rl/host/status.hpp>
+#include <rl/host/version.hpp>
 #include <sstream>
 
 namespace rl::host::check {
@@ -139,7 +140,7 @@ rl_status_t model_outcomes_c(const rl_host_t*, uint64_t s, uint64_t a, rl_model_
 CheckHost::CheckHost(bool builtin, const rl_env_t* env) : builtin_(builtin), env_(env) {
   host_.abi_version = RL_ABI_VERSION_INIT;
   host_.name = "rlhost check";
-  host_.version = "0.1.0";
+  host_.version = kVersion;
   host_.host_data = this;
   host_.get_extension = &get_extension;
   host_.log = &log;

@@ -11,6 +11,7 @@
 #include <rl/host/params.hpp>
 #include <rl/host/results.hpp>
 #include <rl/host/seeds.hpp>
+#include <rl/host/version.hpp>
 #include <rl/isolation/isolated_agent.hpp>
 #include <sstream>
 #include <thread>
@@ -39,7 +40,7 @@ int verdict_rank(const std::string& verdict) {
 }
 
 std::string host_version() {
-  return "rlhost " RL_HOST_VERSION " (plugin ABI " + std::to_string(RL_ABI_VERSION_MAJOR) + "." +
+  return std::string("rlhost ") + kVersion + " (plugin ABI " + std::to_string(RL_ABI_VERSION_MAJOR) + "." +
          std::to_string(RL_ABI_VERSION_MINOR) + "." + std::to_string(RL_ABI_VERSION_PATCH) + ")";
 }
 

@@ -58,7 +58,9 @@ struct GradeRun {
   std::string digest;  // of the episodes and figures (the determinism check)
 };
 
-// The verdict name's priority (issue 6's order; "abandoned" after "ok").
+// The verdict name's priority, lower is more severe: isolation::Verdict's
+// order (rl/isolation/limits.hpp), with "abandoned" between "load_error"
+// and "ok"; an unknown name ranks as the most severe.
 int verdict_rank(const std::string& verdict);
 
 // Grades everything; returns 0 if every submission passed every scenario, 1

@@ -21,7 +21,10 @@ struct Limits {
   uint64_t output_bytes = 1ull << 20;  // stdout + stderr together
 };
 
-// How an isolated run ended, most severe first (the order of issue 6).
+// How an isolated run ended, most severe first: the host's own failure,
+// then the limits the agent ran into, then what it did wrong while running,
+// then a library that would not load. A run that meets several keeps the
+// most severe (worse()).
 enum class Verdict {
   internal_error,     // the host's own machinery failed
   time_limit,         // wall deadline while busy, or the CPU budget
