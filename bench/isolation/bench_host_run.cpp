@@ -7,10 +7,10 @@
 #include <benchmark/benchmark.h>
 
 #include <memory>
-#include <rl/isolation/isolated_source.hpp>
 #include <rl/host/registry.hpp>
 #include <rl/host/runner.hpp>
 #include <rl/host/scenario.hpp>
+#include <rl/isolation/isolated_source.hpp>
 #include <string>
 
 namespace {
@@ -26,9 +26,9 @@ void BM_HostQLearning(benchmark::State& state) {
     // The file, not the id: by id the isolated source inspects every library on the path.
     s.agent.plugin = std::string(RL_PLUGIN_DIR) + "/librl_td.so";
     s.agent.id = "q_learning";
-    options.agent_source =
-        std::make_shared<rl::isolation::IsolatedAgents>(registry.search_path(), rl::isolation::Limits{},
-                                                   std::string(RL_BUILD_DIR) + "/bin/rlworker");
+    options.agent_source = std::make_shared<rl::isolation::IsolatedAgents>(
+        registry.search_path(), rl::isolation::Limits{},
+        std::string(RL_BUILD_DIR) + "/bin/rlworker");
   }
   int64_t steps = 0;
   for (auto _ : state) {

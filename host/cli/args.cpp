@@ -1,8 +1,7 @@
 #include "args.hpp"
 
-#include <rl/host/errors.hpp>
-
 #include <charconv>
+#include <rl/host/errors.hpp>
 
 namespace rl::cli {
 

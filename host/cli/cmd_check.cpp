@@ -1,9 +1,4 @@
 // rlhost check FILE.so — conformance checks of every plugin in a library.
-#include "commands.hpp"
-
-#include <rl/host/check.hpp>
-#include <rl/host/errors.hpp>
-
 #include <sys/mman.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -14,6 +9,10 @@
 #include <cstring>
 #include <filesystem>
 #include <new>
+#include <rl/host/check.hpp>
+#include <rl/host/errors.hpp>
+
+#include "commands.hpp"
 
 namespace rl::cli {
 
@@ -29,19 +28,24 @@ int cmd_check(Args& args, const Globals&) {
       options.trajectory_steps = static_cast<int64_t>(parse_count("--steps", *v));
     } else if (auto v = args.option("--env")) {
       std::error_code e;
-      if (!std::filesystem::is_regular_file(*v, e)) throw host::UsageError("check: --env '" + *v + "' is not a file");
+      if (!std::filesystem::is_regular_file(*v, e))
+        throw host::UsageError("check: --env '" + *v + "' is not a file");
       options.env_libraries.push_back(v->find('/') == std::string::npos ? "./" + *v : *v);
     } else if (auto v = args.option("--set")) {
       const size_t eq = v->find('=');
       if (eq == std::string::npos || eq == 0)
-        throw host::UsageError("check: --set needs KEY=VALUE (e.g. --set policy_evaluation.policy=[0,1]), got '" + *v + "'");
+        throw host::UsageError(
+            "check: --set needs KEY=VALUE (e.g. --set policy_evaluation.policy=[0,1]), got '" + *v +
+            "'");
       options.set.emplace_back(v->substr(0, eq), v->substr(eq + 1));
     } else if (auto v = args.option("--timeout")) {
       timeout = static_cast<unsigned>(parse_count("--timeout", *v));
     } else if (args.flag("--failures") || args.flag("-f")) {
       quiet = true;
     } else if (args.peek().rfind("-", 0) == 0) {
-      throw host::UsageError("check: unknown option '" + args.peek() + "' (--env ENV.so, --set KEY=VALUE, --seed N, --steps N, --timeout SECONDS, --failures)");
+      throw host::UsageError(
+          "check: unknown option '" + args.peek() +
+          "' (--env ENV.so, --set KEY=VALUE, --seed N, --steps N, --timeout SECONDS, --failures)");
     } else if (file.empty()) {
       file = args.next();
     } else {
@@ -55,7 +59,8 @@ int cmd_check(Args& args, const Globals&) {
   // rlhost check x.so must not find some other x.so on the loader's path.
   if (file.find('/') == std::string::npos) file = "./" + file;
 
-  std::printf("rlhost check %s (seed %llu)\n", file.c_str(), static_cast<unsigned long long>(options.seed));
+  std::printf("rlhost check %s (seed %llu)\n", file.c_str(),
+              static_cast<unsigned long long>(options.seed));
   std::fflush(stdout);
   // The checks run in a child process, so that a plugin that crashes (or
   // hangs past the timeout) becomes a FAIL line instead of taking rlhost down.
@@ -64,8 +69,10 @@ int cmd_check(Args& args, const Globals&) {
     char scope[128];
     char check[128];
   };
-  void* shared = mmap(nullptr, sizeof(LastLine), PROT_READ | PROT_WRITE, MAP_SHARED | MAP_ANONYMOUS, -1, 0);
-  if (shared == MAP_FAILED) throw host::UsageError(std::string("check: mmap failed: ") + std::strerror(errno));
+  void* shared =
+      mmap(nullptr, sizeof(LastLine), PROT_READ | PROT_WRITE, MAP_SHARED | MAP_ANONYMOUS, -1, 0);
+  if (shared == MAP_FAILED)
+    throw host::UsageError(std::string("check: mmap failed: ") + std::strerror(errno));
   auto* last = new (shared) LastLine{"library", "(none)"};
   const pid_t child = fork();
   if (child < 0) throw host::UsageError(std::string("check: fork failed: ") + std::strerror(errno));
@@ -73,19 +80,19 @@ int cmd_check(Args& args, const Globals&) {
     if (timeout > 0) alarm(timeout);
     try {
       host::check::Report report;
-    report.on_line = [quiet, last](const host::check::Line& line) {
-      std::snprintf(last->scope, sizeof last->scope, "%s", line.scope.c_str());
-      std::snprintf(last->check, sizeof last->check, "%s", line.check.c_str());
-      if (quiet && line.verdict != host::check::Verdict::Fail) return;
-      std::printf("%s\n", host::check::Report::format(line).c_str());
-      std::fflush(stdout);  // the lines before a crash survive it
-    };
-    host::check::check_library(file, options, report);
-    using host::check::Verdict;
-    std::printf("%zu passed, %zu failed, %zu skipped: %s\n", report.count(Verdict::Pass),
-                report.count(Verdict::Fail), report.count(Verdict::Skip),
-                report.passed() ? "CONFORMS" : "DOES NOT CONFORM");
-    std::fflush(stdout);
+      report.on_line = [quiet, last](const host::check::Line& line) {
+        std::snprintf(last->scope, sizeof last->scope, "%s", line.scope.c_str());
+        std::snprintf(last->check, sizeof last->check, "%s", line.check.c_str());
+        if (quiet && line.verdict != host::check::Verdict::Fail) return;
+        std::printf("%s\n", host::check::Report::format(line).c_str());
+        std::fflush(stdout);  // the lines before a crash survive it
+      };
+      host::check::check_library(file, options, report);
+      using host::check::Verdict;
+      std::printf("%zu passed, %zu failed, %zu skipped: %s\n", report.count(Verdict::Pass),
+                  report.count(Verdict::Fail), report.count(Verdict::Skip),
+                  report.passed() ? "CONFORMS" : "DOES NOT CONFORM");
+      std::fflush(stdout);
       _exit(report.passed() ? host::kExitPassed : host::kExitPluginFailed);
     } catch (const std::exception& e) {
       std::printf("FAIL [library] finished: the checker stopped: %s\nDOES NOT CONFORM\n", e.what());
@@ -102,8 +109,10 @@ int cmd_check(Args& args, const Globals&) {
     std::printf("FAIL [%s] finished: the check after %s did not finish within %u s (--timeout)\n",
                 last->scope, last->check, timeout);
   else
-    std::printf("FAIL [%s] finished: the plugin crashed the check process (signal %d, %s) in the "
-                "check after %s\n", last->scope, sig, strsignal(sig), last->check);
+    std::printf(
+        "FAIL [%s] finished: the plugin crashed the check process (signal %d, %s) in the "
+        "check after %s\n",
+        last->scope, sig, strsignal(sig), last->check);
   std::printf("DOES NOT CONFORM\n");
   return host::kExitPluginFailed;
 }

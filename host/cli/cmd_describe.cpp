@@ -1,23 +1,23 @@
 // rlhost describe ID — parameters and spaces of a plugin.
-#include "commands.hpp"
-
+#include <cstdio>
 #include <rl/host/errors.hpp>
-#include <rl/host/status.hpp>
 #include <rl/host/handles.hpp>
 #include <rl/host/host_services.hpp>
-#include <rl/host/spaces.hpp>
 #include <rl/host/params.hpp>
 #include <rl/host/registry.hpp>
-#include "suggest.hpp"
+#include <rl/host/spaces.hpp>
+#include <rl/host/status.hpp>
 
-#include <cstdio>
+#include "commands.hpp"
+#include "suggest.hpp"
 
 namespace rl::cli {
 
 int cmd_describe(Args& args, const Globals& globals) {
   if (args.done()) throw host::UsageError("describe needs a plugin id (see rlhost list)");
   const std::string id = args.next();
-  if (!args.done()) throw host::UsageError("describe takes one plugin id; also got '" + args.peek() + "'");
+  if (!args.done())
+    throw host::UsageError("describe takes one plugin id; also got '" + args.peek() + "'");
   host::Registry registry(globals.plugin_path);
 
   host::PluginRef ref;
@@ -41,12 +41,15 @@ int cmd_describe(Args& args, const Globals& globals) {
   if (d.description) std::printf("%s\n", d.description);
   std::printf("file: %s (ABI %s)\n\n", ref.library->path().c_str(),
               host::version_string(ref.library->abi_version()).c_str());
-  if (d.param_count == 0) std::printf("parameters: none\n");
-  else std::printf("parameters:\n");
+  if (d.param_count == 0)
+    std::printf("parameters: none\n");
+  else
+    std::printf("parameters:\n");
   for (size_t i = 0; i < d.param_count; ++i) {
     const rl_param_spec_t& s = d.params[i];
-    std::string def = s.default_value ? s.default_value
-                      : (s.flags & RL_PARAM_REQUIRED) ? "(required)" : "(none)";
+    std::string def = s.default_value                 ? s.default_value
+                      : (s.flags & RL_PARAM_REQUIRED) ? "(required)"
+                                                      : "(none)";
     std::printf("  %-22s %-18s default %-14s allowed %s\n", s.name, host::param_type_name(s.type),
                 def.c_str(), host::allowed_text(s).c_str());
     if (s.doc) std::printf("      %s\n", s.doc);

@@ -1,11 +1,10 @@
 // rlhost list — every plugin on the plugin path.
-#include "commands.hpp"
-
+#include <cstdio>
 #include <rl/host/errors.hpp>
 #include <rl/host/registry.hpp>
-#include "suggest.hpp"
 
-#include <cstdio>
+#include "commands.hpp"
+#include "suggest.hpp"
 
 namespace rl::cli {
 

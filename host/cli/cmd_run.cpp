@@ -5,11 +5,11 @@
 #include <filesystem>
 #include <rl/host/checkpoint.hpp>
 #include <rl/host/errors.hpp>
-#include <rl/isolation/isolated_source.hpp>
 #include <rl/host/multi_seed.hpp>
 #include <rl/host/results.hpp>
 #include <rl/host/runner.hpp>
 #include <rl/host/scenario.hpp>
+#include <rl/isolation/isolated_source.hpp>
 
 #include "commands.hpp"
 
@@ -230,8 +230,8 @@ int cmd_run(Args& args, const Globals& globals) {
   options.progress = !quiet && ::isatty(STDERR_FILENO);
   host::Registry registry(globals.plugin_path);
   if (isolate || scenario.isolate_agent)
-    options.agent_source =
-        std::make_shared<isolation::IsolatedAgents>(registry.search_path(), isolation::run_limits());
+    options.agent_source = std::make_shared<isolation::IsolatedAgents>(registry.search_path(),
+                                                                       isolation::run_limits());
   if (out_dir.empty())
     out_dir = "runs/" + scenario.name + "-" +
               (scenario.seeds.empty() ? std::to_string(scenario.seed) : std::string("seeds"));

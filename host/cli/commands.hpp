@@ -1,10 +1,10 @@
 // The rlhost sub-commands. Each returns the process exit status.
 #pragma once
 
-#include "args.hpp"
-
 #include <string>
 #include <vector>
+
+#include "args.hpp"
 
 namespace rl::cli {
 

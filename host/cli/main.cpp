@@ -1,13 +1,13 @@
 // rlhost — loads environment and agent plugins and runs scenario files.
-#include "commands.hpp"
-
-#include <rl/host/errors.hpp>
-#include <rl/host/version.hpp>
 #include <rl/plugin.h>
 
 #include <cstdio>
 #include <cstring>
 #include <exception>
+#include <rl/host/errors.hpp>
+#include <rl/host/version.hpp>
+
+#include "commands.hpp"
 
 namespace {
 

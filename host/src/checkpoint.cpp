@@ -5,8 +5,9 @@
 #include <rl/host/calls.hpp>
 #include <rl/host/checkpoint.hpp>
 #include <rl/host/errors.hpp>
-#include <rl/host/status.hpp>
 #include <rl/host/results.hpp>
+#include <rl/host/status.hpp>
+
 #include "streams.hpp"
 
 namespace fs = std::filesystem;

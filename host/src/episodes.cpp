@@ -1,11 +1,10 @@
+#include <algorithm>
 #include <rl/host/calls.hpp>
 #include <rl/host/episodes.hpp>
 #include <rl/host/errors.hpp>
 #include <rl/host/seeds.hpp>
 #include <rl/host/spaces.hpp>
 #include <rl/host/status.hpp>
-
-#include <algorithm>
 #include <sstream>
 #include <utility>
 
@@ -53,8 +52,7 @@ EpisodeRunner::EpisodeRunner(const rl_env_t* env, const rl_agent_t* agent, std::
       obs_(obs_space.size),
       next_obs_(obs_space.size),
       action_(act_space.size) {
-  if (!discrete_calls || obs_space.kind != RL_SPACE_DISCRETE ||
-      act_space.kind != RL_SPACE_DISCRETE)
+  if (!discrete_calls || obs_space.kind != RL_SPACE_DISCRETE || act_space.kind != RL_SPACE_DISCRETE)
     return;
   const auto* de = find_extension<rl_env_discrete_t>(*env);
   const auto* da = find_extension<rl_agent_discrete_t>(*agent);
@@ -104,9 +102,9 @@ class EpisodeRunner::DoubleCalls {
   bool action_in_space() const { return space_contains(e_.act_space_, action_); }
   std::string action_text() const { return value_text(e_.act_space_, action_); }
   void step(rl_step_result_t& r, rl_error_t& err) {
-    require_ok(e_.env_->step(e_.env_, action_, t_.action_length, next_, t_.observation_length, &r,
-                             &err),
-               err, e_.env_name_, "step");
+    require_ok(
+        e_.env_->step(e_.env_, action_, t_.action_length, next_, t_.observation_length, &r, &err),
+        err, e_.env_name_, "step");
   }
   void observe(const rl_step_result_t& r, bool truncated, rl_error_t& err) {
     t_.reward = r.reward;

@@ -15,8 +15,8 @@ EnvHandle create_env(const PluginRef& ref, const ParamSet& params, const HostSer
   rl_env_t* env = nullptr;
   rl_error_t err{};
   const auto* f = ref.library->factory();
-  require_ok(f->create_env(f, ref.descriptor->id, params.c(), host.c(), &env, &err), err,
-               who(ref), "create");
+  require_ok(f->create_env(f, ref.descriptor->id, params.c(), host.c(), &env, &err), err, who(ref),
+             "create");
   if (env == nullptr) throw PluginError(who(ref) + ": create returned no instance");
   return EnvHandle(env);
 }
@@ -26,9 +26,9 @@ AgentHandle create_agent(const PluginRef& ref, const ParamSet& params, const rl_
   rl_agent_t* agent = nullptr;
   rl_error_t err{};
   const auto* f = ref.library->factory();
-  require_ok(f->create_agent(f, ref.descriptor->id, params.c(), &obs, &act, host.c(), seed,
-                               &agent, &err),
-               err, who(ref), "create");
+  require_ok(
+      f->create_agent(f, ref.descriptor->id, params.c(), &obs, &act, host.c(), seed, &agent, &err),
+      err, who(ref), "create");
   if (agent == nullptr) throw PluginError(who(ref) + ": create returned no instance");
   return AgentHandle(agent);
 }

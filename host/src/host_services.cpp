@@ -1,9 +1,8 @@
+#include <cstdio>
+#include <cstring>
 #include <rl/host/calls.hpp>
 #include <rl/host/host_services.hpp>
 #include <rl/host/version.hpp>
-
-#include <cstdio>
-#include <cstring>
 
 namespace rl::host {
 

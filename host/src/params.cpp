@@ -1,10 +1,10 @@
-#include <rl/host/errors.hpp>
-#include <rl/host/params.hpp>
-#include "suggest.hpp"
-
 #include <cmath>
 #include <cstring>
+#include <rl/host/errors.hpp>
+#include <rl/host/params.hpp>
 #include <sstream>
+
+#include "suggest.hpp"
 
 namespace rl::host {
 
@@ -55,13 +55,15 @@ std::string check_number_list(const rl_param_spec_t& spec, const toml::array& a,
       for (const auto& x : *row) {
         auto v = as_number(x, integer_only);
         if (!v) return std::string("must hold only ") + what;
-        if (!in_bounds(spec, *v)) return "has element " + number_text(*v) + " outside " + allowed_text(spec);
+        if (!in_bounds(spec, *v))
+          return "has element " + number_text(*v) + " outside " + allowed_text(spec);
       }
     } else {
       if (!first && row_length != 0) return std::string("mixes numbers and rows");
       auto v = as_number(e, integer_only);
       if (!v) return std::string("must hold only ") + what;
-      if (!in_bounds(spec, *v)) return "has element " + number_text(*v) + " outside " + allowed_text(spec);
+      if (!in_bounds(spec, *v))
+        return "has element " + number_text(*v) + " outside " + allowed_text(spec);
     }
     first = false;
   }
@@ -72,14 +74,22 @@ std::string check_number_list(const rl_param_spec_t& spec, const toml::array& a,
 
 const char* param_type_name(uint32_t type) {
   switch (type) {
-    case RL_PARAM_BOOL: return "boolean";
-    case RL_PARAM_INT: return "integer";
-    case RL_PARAM_REAL: return "real";
-    case RL_PARAM_STRING: return "string";
-    case RL_PARAM_INT_LIST: return "list of integers";
-    case RL_PARAM_REAL_LIST: return "list of reals (or rows of reals)";
-    case RL_PARAM_STRING_LIST: return "list of strings";
-    default: return "unknown type";
+    case RL_PARAM_BOOL:
+      return "boolean";
+    case RL_PARAM_INT:
+      return "integer";
+    case RL_PARAM_REAL:
+      return "real";
+    case RL_PARAM_STRING:
+      return "string";
+    case RL_PARAM_INT_LIST:
+      return "list of integers";
+    case RL_PARAM_REAL_LIST:
+      return "list of reals (or rows of reals)";
+    case RL_PARAM_STRING_LIST:
+      return "list of strings";
+    default:
+      return "unknown type";
   }
 }
 
@@ -166,9 +176,15 @@ void ParamSet::add(const rl_param_spec_t& spec, const toml::node& value) {
   rl_param_value_t& v = item->v;
   v.type = spec.type;
   switch (spec.type) {
-    case RL_PARAM_BOOL: v.integer = *value.value_exact<bool>() ? 1 : 0; break;
-    case RL_PARAM_INT: v.integer = *value.value_exact<int64_t>(); break;
-    case RL_PARAM_REAL: v.real = *as_number(value, false); break;
+    case RL_PARAM_BOOL:
+      v.integer = *value.value_exact<bool>() ? 1 : 0;
+      break;
+    case RL_PARAM_INT:
+      v.integer = *value.value_exact<int64_t>();
+      break;
+    case RL_PARAM_REAL:
+      v.real = *as_number(value, false);
+      break;
     case RL_PARAM_STRING:
       item->string = *value.value_exact<std::string>();
       v.string = {item->string.data(), item->string.size()};
@@ -191,7 +207,8 @@ void ParamSet::add(const rl_param_spec_t& spec, const toml::node& value) {
       v.count = item->reals.size();
       break;
     case RL_PARAM_STRING_LIST:
-      for (const auto& e : *value.as_array()) item->strings.push_back(*e.value_exact<std::string>());
+      for (const auto& e : *value.as_array())
+        item->strings.push_back(*e.value_exact<std::string>());
       for (const auto& s : item->strings) item->slices.push_back({s.data(), s.size()});
       v.strings = item->slices.data();
       v.count = item->slices.size();
@@ -219,8 +236,8 @@ ParamSet build_params(const rl_plugin_descriptor_t& d, const toml::table* table,
       bool found = false;
       for (const auto& name : known) found = found || name == k;
       if (!found) {
-        std::string msg = location(key.source(), file) + ": unknown parameter '" + section + "." + k +
-                          "' for plugin '" + d.id + "'" + did_you_mean(k, known);
+        std::string msg = location(key.source(), file) + ": unknown parameter '" + section + "." +
+                          k + "' for plugin '" + d.id + "'" + did_you_mean(k, known);
         msg += known.empty() ? "; this plugin takes no parameters"
                              : "; its parameters are: " + join(known, ", ");
         throw UsageError(msg);

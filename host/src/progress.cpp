@@ -27,14 +27,16 @@ void Progress::update(int64_t episodes, int64_t steps, double recent) {
 }
 
 void Progress::draw(int64_t episodes, int64_t steps, double recent) {
-  const double done = static_cast<double>(by_steps_ ? steps : episodes) / static_cast<double>(total_);
+  const double done =
+      static_cast<double>(by_steps_ ? steps : episodes) / static_cast<double>(total_);
   const int width = 30;
   const int filled = std::clamp(static_cast<int>(done * width), 0, width);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   std::string bar(static_cast<size_t>(filled), '#');
   bar.resize(width, ' ');
-  std::fprintf(stderr, "\r%-5s [%s] %3.0f%%  %lld episodes  %.0f steps/s  recent return %.3f \x1b[K",
+  std::fprintf(stderr,
+               "\r%-5s [%s] %3.0f%%  %lld episodes  %.0f steps/s  recent return %.3f \x1b[K",
                phase_.c_str(), bar.c_str(), 100.0 * std::min(done, 1.0),
                static_cast<long long>(episodes), seconds > 0 ? steps / seconds : 0.0, recent);
   std::fflush(stderr);

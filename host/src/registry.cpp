@@ -1,11 +1,11 @@
-#include <rl/host/errors.hpp>
-#include <rl/host/registry.hpp>
-#include "suggest.hpp"
-
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
+#include <rl/host/errors.hpp>
+#include <rl/host/registry.hpp>
 #include <system_error>
+
+#include "suggest.hpp"
 
 namespace fs = std::filesystem;
 
@@ -24,7 +24,8 @@ std::vector<std::string> split_colons(const std::string& s) {
   size_t start = 0;
   while (start <= s.size()) {
     const size_t end = s.find(':', start);
-    const std::string part = s.substr(start, end == std::string::npos ? std::string::npos : end - start);
+    const std::string part =
+        s.substr(start, end == std::string::npos ? std::string::npos : end - start);
     if (!part.empty()) out.push_back(part);
     if (end == std::string::npos) break;
     start = end + 1;
@@ -49,7 +50,8 @@ Registry::Registry(std::vector<std::string> extra) : path_(std::move(extra)) {
     const fs::path installed = fs::path(exe) / RL_PLUGIN_DIR_FROM_BIN;
     std::error_code ec;
     if (fs::is_directory(build_dir, ec)) path_.push_back(build_dir.string());
-    if (fs::is_directory(installed, ec)) path_.push_back(fs::weakly_canonical(installed, ec).string());
+    if (fs::is_directory(installed, ec))
+      path_.push_back(fs::weakly_canonical(installed, ec).string());
   }
 }
 
@@ -97,8 +99,9 @@ PluginRef Registry::resolve(const std::string& plugin, const std::string& id, ui
     if (p.is_relative() && !base_dir.empty() && fs::exists(fs::path(base_dir) / p))
       p = fs::path(base_dir) / p;
     if (!fs::exists(p))
-      throw UsageError("plugin file '" + plugin + "' does not exist" +
-                        (base_dir.empty() ? "" : " (looked beside the scenario and in the working directory)"));
+      throw UsageError(
+          "plugin file '" + plugin + "' does not exist" +
+          (base_dir.empty() ? "" : " (looked beside the scenario and in the working directory)"));
     auto lib = open(p.string());
     std::vector<const rl_plugin_descriptor_t*> of_kind;
     for (const auto* d : lib->descriptors())
@@ -131,8 +134,7 @@ PluginRef Registry::resolve(const std::string& plugin, const std::string& id, ui
     if (plugin == ref.descriptor->id) {
       if (ref.descriptor->kind != kind)
         throw UsageError("plugin '" + plugin + "' (" + ref.library->path() + ") is an " +
-                         kind_name(ref.descriptor->kind) + ", but an " + want +
-                         " is needed here");
+                         kind_name(ref.descriptor->kind) + ", but an " + want + " is needed here");
       return ref;
     }
     if (ref.descriptor->kind == kind) ids_of_kind.push_back(ref.descriptor->id);

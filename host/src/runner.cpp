@@ -1,7 +1,3 @@
-#include "progress.hpp"
-#include "streams.hpp"
-#include "suggest.hpp"
-
 #include <chrono>
 #include <cmath>
 #include <deque>
@@ -12,6 +8,10 @@
 #include <rl/host/seeds.hpp>
 #include <rl/host/spaces.hpp>
 #include <rl/host/status.hpp>
+
+#include "progress.hpp"
+#include "streams.hpp"
+#include "suggest.hpp"
 
 namespace rl::host {
 
@@ -222,11 +222,13 @@ Run::Run(const Scenario& s, Registry& registry, const RunOptions& options)
   out_.observation_space = describe_space(obs_space_);
   out_.action_space = describe_space(act_space_);
   agent_host_.offer_env_model(env_.get());
-  agent_ = agents_.create(agent_params_, obs_space_, act_space_, agent_host_, derive(s.seed, "agent"));
+  agent_ =
+      agents_.create(agent_params_, obs_space_, act_space_, agent_host_, derive(s.seed, "agent"));
 
-  for (const auto& m : episode_metrics(env_.get(), env_name_)) out_.metric_names.emplace_back(m.name);
-  episodes_.emplace(env_.get(), agent_.get(), env_name_, agent_name_, obs_space_, act_space_, s.seed,
-                    options.discrete_calls);
+  for (const auto& m : episode_metrics(env_.get(), env_name_))
+    out_.metric_names.emplace_back(m.name);
+  episodes_.emplace(env_.get(), agent_.get(), env_name_, agent_name_, obs_space_, act_space_,
+                    s.seed, options.discrete_calls);
   if (options.checkpoint_every > 0 && find_extension<rl_agent_state_t>(*agent_) == nullptr)
     throw UsageError("--checkpoint-every: " + agent_name_ + " has no state extension (" +
                      RL_EXT_AGENT_STATE + "), so its runs cannot be checkpointed");
@@ -256,7 +258,9 @@ void Run::finish_episode(EpisodeRecord rec) {
 
 bool Run::train() {
   const bool by_steps = s_.train_steps >= 0;
-  auto training_left = [&] { return by_steps ? steps_ < s_.train_steps : episode_ < s_.train_episodes; };
+  auto training_left = [&] {
+    return by_steps ? steps_ < s_.train_steps : episode_ < s_.train_episodes;
+  };
   Checkpointer checkpoints(options_, run_mark(out_, s_.seed), steps_);
   Progress progress(options_.progress, "train", by_steps ? s_.train_steps : s_.train_episodes,
                     by_steps);
@@ -298,7 +302,8 @@ void Run::evaluate() {
     progress.update(k + 1, steps, rec.episode_return);
     if (k < options_.render_episodes) {
       std::string png = render_png(env_.get(), env_name_);
-      if (!png.empty()) out_.renders.emplace_back("eval-" + std::to_string(k) + ".png", std::move(png));
+      if (!png.empty())
+        out_.renders.emplace_back("eval-" + std::to_string(k) + ".png", std::move(png));
     }
     finish_episode(std::move(rec));
   }
@@ -313,8 +318,9 @@ RunResult run_scenario(const Scenario& s, Registry& registry, const RunOptions& 
   Run run(s, registry, options);
   if (options.resume) run.resume();
   if (!run.train())
-    throw Halted("halted after the checkpoint at training step " + std::to_string(run.train_steps()) +
-                 " (" + std::to_string(run.train_episodes()) + " episodes)");
+    throw Halted("halted after the checkpoint at training step " +
+                 std::to_string(run.train_steps()) + " (" + std::to_string(run.train_episodes()) +
+                 " episodes)");
   run.evaluate();
   return std::move(run).result();
 }

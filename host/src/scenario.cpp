@@ -1,10 +1,10 @@
+#include <filesystem>
 #include <rl/host/errors.hpp>
 #include <rl/host/params.hpp>
 #include <rl/host/scenario.hpp>
-#include "suggest.hpp"
-
-#include <filesystem>
 #include <sstream>
+
+#include "suggest.hpp"
 
 namespace rl::host {
 
@@ -215,9 +215,9 @@ Expectation read_expectation(const toml::key& key, const toml::node& value, cons
 
 const std::vector<std::string>& known_figures() {
   static const std::vector<std::string> figures = {
-      "train.episodes",    "train.steps",     "train.mean_return", "train.last_mean_return",
-      "eval.episodes",     "eval.mean_return", "eval.std_return",  "eval.mean_length",
-      "eval.success_rate"};
+      "train.episodes",         "train.steps",      "train.mean_return",
+      "train.last_mean_return", "eval.episodes",    "eval.mean_return",
+      "eval.std_return",        "eval.mean_length", "eval.success_rate"};
   return figures;
 }
 
@@ -233,7 +233,8 @@ Scenario load_scenario(const std::string& path, const std::vector<Override>& ove
   Scenario s;
   s.file = path;
   s.dir = std::filesystem::path(path).parent_path().string();
-  if (!std::filesystem::exists(path)) throw UsageError("scenario file '" + path + "' does not exist");
+  if (!std::filesystem::exists(path))
+    throw UsageError("scenario file '" + path + "' does not exist");
   try {
     s.root = toml::parse_file(path);
   } catch (const toml::parse_error& e) {

@@ -1,7 +1,6 @@
+#include <cmath>
 #include <rl/host/errors.hpp>
 #include <rl/host/spaces.hpp>
-
-#include <cmath>
 #include <sstream>
 
 namespace rl::host {
@@ -18,7 +17,8 @@ void validate_space(const rl_space_t& s, const std::string& who, const char* whi
   if (s.rank == 0 || s.rank > RL_SPACE_MAX_RANK) throw PluginError(w + "has an invalid rank");
   uint64_t size = 1;
   for (uint32_t i = 0; i < s.rank; ++i) size *= s.shape[i];
-  if (size == 0 || size != s.size) throw PluginError(w + "has a size that does not match its shape");
+  if (size == 0 || size != s.size)
+    throw PluginError(w + "has a size that does not match its shape");
   if (s.low == nullptr || s.high == nullptr) throw PluginError(w + "has no bounds");
   for (uint64_t i = 0; i < s.size; ++i)
     if (std::isnan(s.low[i]) || std::isnan(s.high[i]) || s.low[i] > s.high[i])

@@ -1,19 +1,25 @@
+#include <cstring>
 #include <rl/host/errors.hpp>
 #include <rl/host/status.hpp>
-
-#include <cstring>
 
 namespace rl::host {
 
 const char* status_name(rl_status_t status) {
   switch (status) {
-    case RL_STATUS_OK: return "ok";
-    case RL_STATUS_INVALID_ARGUMENT: return "invalid argument";
-    case RL_STATUS_CALL_ORDER: return "call order";
-    case RL_STATUS_UNSUPPORTED: return "unsupported";
-    case RL_STATUS_BUFFER_TOO_SMALL: return "buffer too small";
-    case RL_STATUS_IO: return "i/o";
-    case RL_STATUS_INTERNAL: return "internal";
+    case RL_STATUS_OK:
+      return "ok";
+    case RL_STATUS_INVALID_ARGUMENT:
+      return "invalid argument";
+    case RL_STATUS_CALL_ORDER:
+      return "call order";
+    case RL_STATUS_UNSUPPORTED:
+      return "unsupported";
+    case RL_STATUS_BUFFER_TOO_SMALL:
+      return "buffer too small";
+    case RL_STATUS_IO:
+      return "i/o";
+    case RL_STATUS_INTERNAL:
+      return "internal";
   }
   return "unknown status";
 }

@@ -1,10 +1,11 @@
 // The host's building blocks: suggestions, overrides, parameter checking.
 #include <rl/host/errors.hpp>
-#include <rl/host/spaces.hpp>
 #include <rl/host/params.hpp>
 #include <rl/host/scenario.hpp>
 #include <rl/host/seeds.hpp>
-#include "suggest.hpp"
+#include <rl/host/spaces.hpp>
+
+#include "suggest.hpp"  // private to the host (rl::host_internal)
 
 #include <catch2/catch.hpp>
 

@@ -1,18 +1,17 @@
 // Checks of an agent, created with its default parameters for a set of
 // standard spaces.
-#include "agent_script.hpp"
-#include "support.hpp"
-
+#include <memory>
+#include <optional>
 #include <rl/host/calls.hpp>
 #include <rl/host/check.hpp>
 #include <rl/host/errors.hpp>
 #include <rl/host/handles.hpp>
-#include <rl/host/spaces.hpp>
 #include <rl/host/params.hpp>
 #include <rl/host/seeds.hpp>
+#include <rl/host/spaces.hpp>
 
-#include <memory>
-#include <optional>
+#include "agent_script.hpp"
+#include "support.hpp"
 
 namespace rl::host::check {
 
@@ -20,8 +19,10 @@ namespace {
 
 constexpr double kLow3[] = {-1, -1, -1}, kHigh3[] = {1, 1, 1};
 constexpr double kLow2[] = {-1, -1}, kHigh2[] = {1, 1};
-constexpr rl_space_t kDiscrete6{RL_SPACE_DISCRETE, 0, CheckHost::kModelStates, {}, 1, nullptr, nullptr};
-constexpr rl_space_t kDiscrete3{RL_SPACE_DISCRETE, 0, CheckHost::kModelActions, {}, 1, nullptr, nullptr};
+constexpr rl_space_t kDiscrete6{RL_SPACE_DISCRETE, 0,      CheckHost::kModelStates, {}, 1,
+                                nullptr,           nullptr};
+constexpr rl_space_t kDiscrete3{RL_SPACE_DISCRETE, 0,      CheckHost::kModelActions, {}, 1,
+                                nullptr,           nullptr};
 constexpr rl_space_t kBox3{RL_SPACE_BOX, 1, 0, {3}, 3, kLow3, kHigh3};
 constexpr rl_space_t kBox2{RL_SPACE_BOX, 1, 0, {2}, 2, kLow2, kHigh2};
 
@@ -64,11 +65,14 @@ class AgentCheck {
         labels.push_back(c.label);
       }
     }
-    report_.expect(accepted > 0, scope_, "agent.accepts_some_space",
-                   accepted > 0 ? "accepted " + join(labels) + " (d = discrete(6 or 3), b = box [-1, 1]^3 or ^2)"
-                                : std::string("refused every standard space combination (d6/d3, b3/b2, b3/d3, d6/b2)") +
-                                      (envs.empty() ? "; an agent made for one environment can be checked with --env ENV.so"
-                                                    : " and the spaces of every environment given"));
+    report_.expect(
+        accepted > 0, scope_, "agent.accepts_some_space",
+        accepted > 0
+            ? "accepted " + join(labels) + " (d = discrete(6 or 3), b = box [-1, 1]^3 or ^2)"
+            : std::string("refused every standard space combination (d6/d3, b3/b2, b3/d3, d6/b2)") +
+                  (envs.empty()
+                       ? "; an agent made for one environment can be checked with --env ENV.so"
+                       : " and the spaces of every environment given"));
   }
 
  private:
@@ -93,7 +97,8 @@ class AgentCheck {
       out.message = "create returned ok but no instance";
       return out;
     }
-    if (!a->destroy || !a->begin_episode || !a->act || !a->observe || !a->end_episode || !a->get_extension) {
+    if (!a->destroy || !a->begin_episode || !a->act || !a->observe || !a->end_episode ||
+        !a->get_extension) {
       out.status = RL_STATUS_INTERNAL;
       out.message = "the instance has a NULL function pointer";
       return out;  // leaked: its destroy may be the NULL one
@@ -117,7 +122,8 @@ class AgentCheck {
     const rl_agent_t* a = d.agent.get();
     const auto* ext = find_extension<rl_agent_discrete_t>(*a);
     if (ext == nullptr) {
-      report_.skip(scope_, p + "discrete_calls", "no " RL_EXT_AGENT_DISCRETE " extension for these spaces");
+      report_.skip(scope_, p + "discrete_calls",
+                   "no " RL_EXT_AGENT_DISCRETE " extension for these spaces");
       return;
     }
     if (c.observation.kind != RL_SPACE_DISCRETE || c.action.kind != RL_SPACE_DISCRETE ||
@@ -125,16 +131,16 @@ class AgentCheck {
       report_.fail(scope_, p + "discrete_calls",
                    ext->act == nullptr || ext->observe == nullptr
                        ? "the extension has a NULL function"
-                       : "offered for " + describe_space(c.observation) + " -> " + describe_space(c.action) +
-                             ", which are not both discrete");
+                       : "offered for " + describe_space(c.observation) + " -> " +
+                             describe_space(c.action) + ", which are not both discrete");
       return;
     }
     act_before_begin(a, c);  // the same history as the reference
     const ScriptRun rd = run_script(a, c.observation, c.action, env_seed, {}, ext);
     const std::string diff = rd.error.empty() ? first_difference(reference, rd) : rd.error;
     report_.expect(diff.empty(), scope_, p + "discrete_calls",
-                   diff.empty() ? "the integer act/observe chose the same " + std::to_string(rd.actions.size()) +
-                                      " actions as act/observe"
+                   diff.empty() ? "the integer act/observe chose the same " +
+                                      std::to_string(rd.actions.size()) + " actions as act/observe"
                                 : "the integer calls differ from act/observe: " + diff);
   }
 
@@ -158,14 +164,19 @@ class AgentCheck {
     }
     const std::string spaces = describe_space(c.observation) + " -> " + describe_space(c.action);
     if (a.status == RL_STATUS_INVALID_ARGUMENT || a.status == RL_STATUS_UNSUPPORTED) {
-      report_.skip(scope_, p + "create", "refused " + spaces + " (" + status_text(a.status) + "): " + a.message);
+      report_.skip(scope_, p + "create",
+                   "refused " + spaces + " (" + status_text(a.status) + "): " + a.message);
       return false;
     }
     if (a.status != RL_STATUS_OK) {
-      report_.fail(scope_, p + "create", spaces + ": create returned " + status_text(a.status) + ": " + a.message);
+      report_.fail(scope_, p + "create",
+                   spaces + ": create returned " + status_text(a.status) + ": " + a.message);
       return false;
     }
-    report_.pass(scope_, p + "create", spaces + (host_->offers_model() ? ", with " + host_->model_text() + " offered by the host" : ""));
+    report_.pass(
+        scope_, p + "create",
+        spaces + (host_->offers_model() ? ", with " + host_->model_text() + " offered by the host"
+                                        : ""));
 
     // Call order: act before begin_episode.
     {
@@ -177,7 +188,8 @@ class AgentCheck {
 
     Created b = create(c, *host_, seed);
     if (!b.agent) {
-      report_.fail(scope_, p + "create", "a second instance failed: " + status_text(b.status) + ": " + b.message);
+      report_.fail(scope_, p + "create",
+                   "a second instance failed: " + status_text(b.status) + ": " + b.message);
       return true;
     }
     // Put the second through the same failed call so both see the same history.
@@ -185,17 +197,23 @@ class AgentCheck {
     const uint64_t env_seed = derive(options_.seed, "synthetic", 0);
     const ScriptRun ra = run_script(a.agent.get(), c.observation, c.action, env_seed);
     const ScriptRun rb = run_script(b.agent.get(), c.observation, c.action, env_seed);
-    report_.expect(ra.error.empty(), scope_, p + "training",
-                   ra.error.empty() ? "probe, " + std::to_string(ra.steps) + " training transitions and an evaluation episode against a synthetic environment"
-                                    : ra.error);
+    report_.expect(
+        ra.error.empty(), scope_, p + "training",
+        ra.error.empty()
+            ? "probe, " + std::to_string(ra.steps) +
+                  " training transitions and an evaluation episode against a synthetic environment"
+            : ra.error);
     report_.expect(ra.outside.empty(), scope_, p + "actions_in_space",
-                   ra.outside.empty() ? "all " + std::to_string(ra.actions.size()) + " actions inside " + describe_space(c.action) + " (explore 1 and 0)"
-                                      : ra.outside);
+                   ra.outside.empty()
+                       ? "all " + std::to_string(ra.actions.size()) + " actions inside " +
+                             describe_space(c.action) + " (explore 1 and 0)"
+                       : ra.outside);
     if (!ra.error.empty()) return true;
     const std::string diff = first_difference(ra, rb);
     report_.expect(diff.empty(), scope_, p + "same_seed",
-                   diff.empty() ? "two instances with seed " + std::to_string(seed) + " fed the same " +
-                                      std::to_string(ra.actions.size()) + " observations chose identical actions"
+                   diff.empty() ? "two instances with seed " + std::to_string(seed) +
+                                      " fed the same " + std::to_string(ra.actions.size()) +
+                                      " observations chose identical actions"
                                 : "two instances with the same seed differ at " + diff);
     discrete_calls(c, p, seed, env_seed, ra);
     state(c, p, a.agent.get());
@@ -225,10 +243,13 @@ class AgentCheck {
     rl_error_t err{};
     const char* what = "save after training";
     rl_status_t st = ext->save(a, &ox.c, &err);
-    if (st == RL_STATUS_OK) st = ext->load(copy.agent.get(), &ix.c, &err), what = "load into a new instance";
-    if (st == RL_STATUS_OK) st = ext->save(copy.agent.get(), &oy.c, &err), what = "save of the loaded instance";
+    if (st == RL_STATUS_OK)
+      st = ext->load(copy.agent.get(), &ix.c, &err), what = "load into a new instance";
+    if (st == RL_STATUS_OK)
+      st = ext->save(copy.agent.get(), &oy.c, &err), what = "save of the loaded instance";
     if (st != RL_STATUS_OK) {
-      report_.fail(scope_, p + "state_round_trip", std::string(what) + " returned " + status_text(st) + ": " + message(err));
+      report_.fail(scope_, p + "state_round_trip",
+                   std::string(what) + " returned " + status_text(st) + ": " + message(err));
       return;
     }
     report_.expect(x == y, scope_, p + "state_round_trip",
@@ -238,13 +259,14 @@ class AgentCheck {
     const uint64_t env_seed = derive(options_.seed, "synthetic", 1);
     const ScriptRun ra = run_script(a, c.observation, c.action, env_seed);
     const ScriptRun rc = run_script(copy.agent.get(), c.observation, c.action, env_seed);
-    std::string diff = !ra.error.empty() ? "the original: " + ra.error
+    std::string diff = !ra.error.empty()   ? "the original: " + ra.error
                        : !rc.error.empty() ? "the loaded copy: " + rc.error
                                            : first_difference(ra, rc);
     report_.expect(diff.empty(), scope_, p + "state_resume",
-                   diff.empty() ? "the loaded copy (created with another seed) acts identically for " +
-                                      std::to_string(ra.actions.size()) + " further actions"
-                                : "after load: " + diff);
+                   diff.empty()
+                       ? "the loaded copy (created with another seed) acts identically for " +
+                             std::to_string(ra.actions.size()) + " further actions"
+                       : "after load: " + diff);
   }
 
   void metrics(const Combo& c, const std::string& p) {
@@ -271,7 +293,8 @@ class AgentCheck {
       return;
     }
     seen.push_back(names);
-    const ScriptRun r = run_script(a, c.observation, c.action, derive(options_.seed, "synthetic", 2));
+    const ScriptRun r =
+        run_script(a, c.observation, c.action, derive(options_.seed, "synthetic", 2));
     if (!r.error.empty()) {
       report_.fail(scope_, p + "metrics", "training before reading metrics failed: " + r.error);
       return;
@@ -283,11 +306,14 @@ class AgentCheck {
     seen.push_back(names);
     for (size_t i = 1; i < seen.size(); ++i)
       if (seen[i] != seen[0]) {
-        report_.fail(scope_, p + "metrics", "names after create (" + join(seen[0]) +
-                     ") differ from the names after training (" + join(seen[i]) + ")");
+        report_.fail(scope_, p + "metrics",
+                     "names after create (" + join(seen[0]) +
+                         ") differ from the names after training (" + join(seen[i]) + ")");
         return;
       }
-    report_.pass(scope_, p + "metrics", "buffer protocol honoured; the same names after create and after training: " + join(seen[0]));
+    report_.pass(scope_, p + "metrics",
+                 "buffer protocol honoured; the same names after create and after training: " +
+                     join(seen[0]));
   }
 
   const rl_plugin_factory_t& factory_;
@@ -310,7 +336,8 @@ void check_agent(const rl_plugin_factory_t& factory, const rl_plugin_descriptor_
     report.skip(d.id, "agent", std::string("needs parameters to be created: ") + e.what());
     return;
   } catch (const PluginError& e) {
-    report.skip(d.id, "agent", std::string("the schema is invalid (see the param lines): ") + e.what());
+    report.skip(d.id, "agent",
+                std::string("the schema is invalid (see the param lines): ") + e.what());
     return;
   }
   AgentCheck(factory, d, options, report, std::move(params)).run(envs);

@@ -1,8 +1,8 @@
 #include "agent_script.hpp"
 
-#include "support.hpp"
-
 #include <rl/host/spaces.hpp>
+
+#include "support.hpp"
 
 namespace rl::host::check {
 
@@ -43,7 +43,8 @@ class Script {
 
   bool episode(bool training, int steps, const char* where) {
     rl_error_t err{};
-    if (!call(agent_->begin_episode(agent_, training, &err), err, std::string("begin_episode (") + where + ")"))
+    if (!call(agent_->begin_episode(agent_, training, &err), err,
+              std::string("begin_episode (") + where + ")"))
       return false;
     std::vector<double> o = sample(obs_, rng_), a;
     uint32_t reason = RL_EPISODE_TIME_LIMIT;
@@ -70,7 +71,8 @@ class Script {
         break;
       }
     }
-    return call(agent_->end_episode(agent_, reason, &err), err, std::string("end_episode (") + where + ")");
+    return call(agent_->end_episode(agent_, reason, &err), err,
+                std::string("end_episode (") + where + ")");
   }
 
   bool probe(int n) {
@@ -89,9 +91,12 @@ class Script {
  private:
   rl_status_t observe(const rl_transition_t& t, rl_error_t& err) {
     if (discrete_ == nullptr) return agent_->observe(agent_, &t, &err);
-    const rl_discrete_transition_t d{static_cast<uint64_t>(t.action[0]), t.reward,
-                                     static_cast<uint64_t>(t.next_observation[0]), t.terminated,
-                                     t.truncated, {}};
+    const rl_discrete_transition_t d{static_cast<uint64_t>(t.action[0]),
+                                     t.reward,
+                                     static_cast<uint64_t>(t.next_observation[0]),
+                                     t.terminated,
+                                     t.truncated,
+                                     {}};
     return discrete_->observe(agent_, &d, &err);
   }
 
@@ -108,7 +113,8 @@ ScriptRun run_script(const rl_agent_t* agent, const rl_space_t& observation,
                      const rl_agent_discrete_t* discrete) {
   Script s(agent, observation, action, seed, discrete);
   bool ok = s.probe(size.probe_observations);
-  for (int e = 0; ok && e < size.training_episodes; ++e) ok = s.episode(true, size.max_steps, "training");
+  for (int e = 0; ok && e < size.training_episodes; ++e)
+    ok = s.episode(true, size.max_steps, "training");
   if (ok) s.episode(false, size.eval_steps, "evaluation");
   return s.run;
 }

@@ -16,7 +16,7 @@ namespace rl::host::check {
 struct ScriptSize {
   int probe_observations = 25;  // each acted on with explore = 1 and 0
   int training_episodes = 5;
-  int max_steps = 30;           // per training episode (then a time limit)
+  int max_steps = 30;  // per training episode (then a time limit)
   int eval_steps = 10;
 };
 

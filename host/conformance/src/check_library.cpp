@@ -1,15 +1,14 @@
 // The library checks (loading, exported symbols, ABI, factory) and the walk
 // over every plugin the library holds.
-#include "env_pool.hpp"
-
-#include <rl/host/check.hpp>
-#include <rl/host/plugin_library.hpp>
-
 #include <dlfcn.h>
 
 #include <cstring>
+#include <rl/host/check.hpp>
+#include <rl/host/plugin_library.hpp>
 #include <set>
 #include <stdexcept>
+
+#include "env_pool.hpp"
 
 namespace rl::host::check {
 
@@ -36,8 +35,10 @@ void check_symbols(const std::string& path, Report& report) {
   bool entry = false;
   std::vector<std::string> others;
   for (const auto& s : symbols) {
-    if (s == RL_PLUGIN_ENTRY_SYMBOL) entry = true;
-    else others.push_back(s);
+    if (s == RL_PLUGIN_ENTRY_SYMBOL)
+      entry = true;
+    else
+      others.push_back(s);
   }
   std::string list;
   for (size_t i = 0; i < others.size() && i < 20; ++i) list += (i ? ", " : "") + others[i];
@@ -45,12 +46,14 @@ void check_symbols(const std::string& path, Report& report) {
   if (entry && others.empty())
     report.pass(kScope, "symbols", "exports exactly one dynamic symbol, " RL_PLUGIN_ENTRY_SYMBOL);
   else if (!entry)
-    report.fail(kScope, "symbols", "does not export " RL_PLUGIN_ENTRY_SYMBOL +
-                                       (others.empty() ? std::string() : "; exports " + list));
+    report.fail(kScope, "symbols",
+                "does not export " RL_PLUGIN_ENTRY_SYMBOL +
+                    (others.empty() ? std::string() : "; exports " + list));
   else
-    report.fail(kScope, "symbols", "exports " + std::to_string(others.size()) +
-                                       " symbol(s) besides " RL_PLUGIN_ENTRY_SYMBOL ": " + list +
-                                       " (build with rl_add_plugin: hidden visibility and the version script)");
+    report.fail(kScope, "symbols",
+                "exports " + std::to_string(others.size()) +
+                    " symbol(s) besides " RL_PLUGIN_ENTRY_SYMBOL ": " + list +
+                    " (build with rl_add_plugin: hidden visibility and the version script)");
 }
 
 }  // namespace
@@ -68,7 +71,9 @@ void check_library(const std::string& path, const Options& options, Report& repo
   lib.h = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
   if (lib.h == nullptr) {
     const char* why = dlerror();
-    report.fail(kScope, "load", std::string("dlopen(RTLD_NOW | RTLD_LOCAL) failed: ") + (why ? why : "unknown error"));
+    report.fail(
+        kScope, "load",
+        std::string("dlopen(RTLD_NOW | RTLD_LOCAL) failed: ") + (why ? why : "unknown error"));
     check_symbols(path, report);
     return;
   }
@@ -92,18 +97,23 @@ void check_library(const std::string& path, const Options& options, Report& repo
     report.fail(kScope, "factory", "the entry's get_factory is NULL");
     return;
   }
-  const auto* factory = static_cast<const rl_plugin_factory_t*>(entry->get_factory(RL_PLUGIN_FACTORY_ID));
+  const auto* factory =
+      static_cast<const rl_plugin_factory_t*>(entry->get_factory(RL_PLUGIN_FACTORY_ID));
   if (factory == nullptr || !factory->count || !factory->descriptor || !factory->create_env ||
       !factory->create_agent) {
-    report.fail(kScope, "factory", factory == nullptr ? "get_factory(\"" RL_PLUGIN_FACTORY_ID "\") returned NULL"
-                                                      : "the factory has a NULL function pointer");
+    report.fail(kScope, "factory",
+                factory == nullptr ? "get_factory(\"" RL_PLUGIN_FACTORY_ID "\") returned NULL"
+                                   : "the factory has a NULL function pointer");
     return;
   }
   const uint32_t n = factory->count(factory);
   std::string problem;
-  if (n == 0) problem = "count() is 0: the library holds no plugins";
-  else if (entry->get_factory("rl.no_such_factory") != nullptr) problem = "get_factory of an unknown id did not return NULL";
-  else if (factory->descriptor(factory, n) != nullptr) problem = "descriptor(count) did not return NULL";
+  if (n == 0)
+    problem = "count() is 0: the library holds no plugins";
+  else if (entry->get_factory("rl.no_such_factory") != nullptr)
+    problem = "get_factory of an unknown id did not return NULL";
+  else if (factory->descriptor(factory, n) != nullptr)
+    problem = "descriptor(count) did not return NULL";
   if (!problem.empty()) {
     report.fail(kScope, "factory", problem);
     if (n == 0) return;
@@ -118,17 +128,21 @@ void check_library(const std::string& path, const Options& options, Report& repo
   for (uint32_t i = 0; i < n; ++i) {
     const rl_plugin_descriptor_t* d = factory->descriptor(factory, i);
     if (d == nullptr) {
-      report.fail(kScope, "descriptor." + std::to_string(i), "descriptor(" + std::to_string(i) + ") returned NULL");
+      report.fail(kScope, "descriptor." + std::to_string(i),
+                  "descriptor(" + std::to_string(i) + ") returned NULL");
       continue;
     }
     check_descriptor(*d, report);
     if (d->id == nullptr || d->id[0] == '\0') continue;  // nothing to create it by
     const bool unique = ids.insert(d->id).second;
-    report.expect(unique, d->id, "descriptor.unique",
-                  unique ? "id unique within the library" : "another plugin in this library has the same id");
+    report.expect(
+        unique, d->id, "descriptor.unique",
+        unique ? "id unique within the library" : "another plugin in this library has the same id");
     if (!unique) continue;
-    if (d->kind == RL_PLUGIN_ENVIRONMENT) check_env(*factory, *d, options, report);
-    else if (d->kind == RL_PLUGIN_AGENT) check_agent(*factory, *d, options, report, pool.spaces());
+    if (d->kind == RL_PLUGIN_ENVIRONMENT)
+      check_env(*factory, *d, options, report);
+    else if (d->kind == RL_PLUGIN_AGENT)
+      check_agent(*factory, *d, options, report, pool.spaces());
   }
 }
 

@@ -1,10 +1,9 @@
 // Checks of one descriptor and its parameter schema.
+#include <regex>
 #include <rl/host/check.hpp>
 #include <rl/host/errors.hpp>
 #include <rl/host/params.hpp>
 #include <rl/host/plugin_library.hpp>
-
-#include <regex>
 #include <set>
 
 namespace rl::host::check {
@@ -31,8 +30,10 @@ std::string quoted(const char* s) { return s ? "'" + std::string(s) + "'" : "NUL
 // Every problem of one parameter spec, or "" when it is sound.
 std::string spec_problems(const rl_plugin_descriptor_t& d, const rl_param_spec_t& s) {
   std::vector<std::string> problems;
-  if (!snake_case(s.name)) problems.push_back("name " + quoted(s.name) + " is not lower_snake_case");
-  if (s.type > RL_PARAM_STRING_LIST) problems.push_back("type " + std::to_string(s.type) + " is not an rl_param_type_t");
+  if (!snake_case(s.name))
+    problems.push_back("name " + quoted(s.name) + " is not lower_snake_case");
+  if (s.type > RL_PARAM_STRING_LIST)
+    problems.push_back("type " + std::to_string(s.type) + " is not an rl_param_type_t");
   if (!present(s.doc)) problems.push_back("no doc");
   if (s.flags & ~(RL_PARAM_HAS_MIN | RL_PARAM_HAS_MAX | RL_PARAM_REQUIRED))
     problems.push_back("unknown flag bits " + std::to_string(s.flags));
@@ -58,8 +59,9 @@ std::string spec_problems(const rl_plugin_descriptor_t& d, const rl_param_spec_t
 
 void check_descriptor(const rl_plugin_descriptor_t& d, Report& report) {
   const std::string scope = present(d.id) ? d.id : "(no id)";
-  report.expect(snake_case(d.id), scope, "descriptor.id",
-                "id " + quoted(d.id) + (snake_case(d.id) ? " is" : " is not") + " lower_snake_case");
+  report.expect(
+      snake_case(d.id), scope, "descriptor.id",
+      "id " + quoted(d.id) + (snake_case(d.id) ? " is" : " is not") + " lower_snake_case");
   std::vector<std::string> missing;
   if (!present(d.name)) missing.push_back("name");
   if (!present(d.version)) missing.push_back("version");
@@ -72,15 +74,17 @@ void check_descriptor(const rl_plugin_descriptor_t& d, Report& report) {
                 "version " + quoted(d.version) +
                     (semver(d.version) ? " is semver" : " is not MAJOR.MINOR.PATCH (semver)"));
   const bool kind_ok = d.kind == RL_PLUGIN_ENVIRONMENT || d.kind == RL_PLUGIN_AGENT;
-  report.expect(kind_ok, scope, "descriptor.kind",
-                kind_ok ? std::string(kind_name(d.kind))
-                        : "kind " + std::to_string(d.kind) + " is neither environment (0) nor agent (1)");
+  report.expect(
+      kind_ok, scope, "descriptor.kind",
+      kind_ok ? std::string(kind_name(d.kind))
+              : "kind " + std::to_string(d.kind) + " is neither environment (0) nor agent (1)");
   report.expect(d.abi_version.major == RL_ABI_VERSION_MAJOR, scope, "descriptor.abi",
                 "descriptor ABI " + version_string(d.abi_version) + ", host ABI " +
                     version_string(rl_version_t RL_ABI_VERSION_INIT));
 
   if (d.param_count > 0 && d.params == nullptr) {
-    report.fail(scope, "params", "param_count is " + std::to_string(d.param_count) + " but params is NULL");
+    report.fail(scope, "params",
+                "param_count is " + std::to_string(d.param_count) + " but params is NULL");
     return;
   }
   std::set<std::string> seen;
@@ -92,8 +96,9 @@ void check_descriptor(const rl_plugin_descriptor_t& d, Report& report) {
       problems += std::string(problems.empty() ? "" : "; ") + "name declared twice";
     if (problems.empty()) {
       std::string what = std::string(param_type_name(s.type)) + ", default " +
-                         (s.default_value ? s.default_value
-                          : (s.flags & RL_PARAM_REQUIRED) ? "(required)" : "(none)") +
+                         (s.default_value                 ? s.default_value
+                          : (s.flags & RL_PARAM_REQUIRED) ? "(required)"
+                                                          : "(none)") +
                          ", allowed " + allowed_text(s);
       report.pass(scope, "param." + name, what);
     } else {

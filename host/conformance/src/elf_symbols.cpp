@@ -1,12 +1,11 @@
 // Reads the exported symbols of a shared object from its ELF dynamic symbol
 // table (.dynsym, SHT_DYNSYM), without external tools.
-#include <rl/host/check.hpp>
-
 #include <elf.h>
 
 #include <cstring>
 #include <fstream>
 #include <iterator>
+#include <rl/host/check.hpp>
 #include <stdexcept>
 
 namespace rl::host::check {
@@ -46,7 +45,8 @@ std::vector<std::string> dynamic_exports(const std::string& file, const std::str
       if (bind != STB_GLOBAL && bind != STB_WEAK && bind != STB_GNU_UNIQUE) continue;
       if (visibility != STV_DEFAULT && visibility != STV_PROTECTED) continue;
       if (type == STT_SECTION || type == STT_FILE) continue;
-      if (sym.st_name >= strtab.sh_size) throw std::runtime_error("'" + path + "' has a bad symbol name");
+      if (sym.st_name >= strtab.sh_size)
+        throw std::runtime_error("'" + path + "' has a bad symbol name");
       const uint64_t at = strtab.sh_offset + sym.st_name;
       if (at >= file.size()) throw std::runtime_error("'" + path + "' is truncated (.dynstr)");
       names.emplace_back(file.c_str() + at, strnlen(file.c_str() + at, file.size() - at));

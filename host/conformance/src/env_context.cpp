@@ -11,19 +11,22 @@ EnvHandle EnvContext::create(bool report_success) {
   const rl_status_t st = factory_.create_env(&factory_, d_.id, params_.c(), host_.c(), &env, &err);
   if (st != RL_STATUS_OK || env == nullptr) {
     report_.fail(scope_, "env.create",
-                 st != RL_STATUS_OK ? "create with default parameters returned " + status_text(st) + ": " + message(err)
+                 st != RL_STATUS_OK ? "create with default parameters returned " + status_text(st) +
+                                          ": " + message(err)
                                     : "create returned ok but no instance");
     return nullptr;
   }
   EnvHandle h(env);
-  if (!env->destroy || !env->observation_space || !env->action_space || !env->reset ||
-      !env->step || !env->episode_metrics || !env->get_extension) {
+  if (!env->destroy || !env->observation_space || !env->action_space || !env->reset || !env->step ||
+      !env->episode_metrics || !env->get_extension) {
     report_.fail(scope_, "env.create", "the instance has a NULL function pointer");
     h.release();  // destroy may be the NULL one
     return nullptr;
   }
   if (report_success)
-    report_.pass(scope_, "env.create", "created with " + std::to_string(params_.size()) + " parameter value(s) from the defaults and --set");
+    report_.pass(scope_, "env.create",
+                 "created with " + std::to_string(params_.size()) +
+                     " parameter value(s) from the defaults and --set");
   return h;
 }
 
@@ -32,7 +35,8 @@ bool EnvContext::spaces(const rl_env_t* env, bool report_success) {
   rl_status_t st = env->observation_space(env, &obs_, &err);
   if (st == RL_STATUS_OK) st = env->action_space(env, &act_, &err);
   if (st != RL_STATUS_OK) {
-    report_.fail(scope_, "env.spaces", "reading a space returned " + status_text(st) + ": " + message(err));
+    report_.fail(scope_, "env.spaces",
+                 "reading a space returned " + status_text(st) + ": " + message(err));
     return false;
   }
   try {
@@ -42,7 +46,9 @@ bool EnvContext::spaces(const rl_env_t* env, bool report_success) {
     report_.fail(scope_, "env.spaces", e.what());
     return false;
   }
-  if (report_success) report_.pass(scope_, "env.spaces", "observation " + describe_space(obs_) + ", action " + describe_space(act_));
+  if (report_success)
+    report_.pass(scope_, "env.spaces",
+                 "observation " + describe_space(obs_) + ", action " + describe_space(act_));
   // Keep instance-owned bounds alive: copy them.
   obs_low_.assign(obs_.low, obs_.low ? obs_.low + obs_.size : obs_.low);
   obs_high_.assign(obs_.high, obs_.high ? obs_.high + obs_.size : obs_.high);

@@ -2,14 +2,13 @@
 // report, fresh instances on demand and the spaces (bounds copied).
 #pragma once
 
-#include "support.hpp"
-
 #include <rl/host/check.hpp>
 #include <rl/host/handles.hpp>
 #include <rl/host/params.hpp>
-
 #include <string>
 #include <vector>
+
+#include "support.hpp"
 
 namespace rl::host::check {
 
@@ -38,8 +37,8 @@ class EnvContext {
 
 // The core checks (call order, determinism, spaces, metrics); false when no
 // instance or no valid spaces could be had.
-bool check_env_core(const rl_plugin_factory_t& f, const rl_plugin_descriptor_t& d,
-                    const Options& o, Report& r, const ParamSet& params);
+bool check_env_core(const rl_plugin_factory_t& f, const rl_plugin_descriptor_t& d, const Options& o,
+                    Report& r, const ParamSet& params);
 // The checks of the optional extensions: state, tabular model, ANSI render.
 void check_env_extensions(const rl_plugin_factory_t& f, const rl_plugin_descriptor_t& d,
                           const Options& o, Report& r, const ParamSet& params);

@@ -1,12 +1,11 @@
 // Checks of an environment's optional extensions: saved state, tabular
 // model, ANSI rendering, integer steps. A missing extension is a SKIP.
-#include "env_context.hpp"
-#include "env_runner.hpp"
-
+#include <cmath>
 #include <rl/host/calls.hpp>
 #include <rl/host/spaces.hpp>
 
-#include <cmath>
+#include "env_context.hpp"
+#include "env_runner.hpp"
 
 namespace rl::host::check {
 
@@ -43,7 +42,8 @@ class EnvExtensionCheck : EnvContext {
     std::vector<double> o(obs_.size);
     rl_error_t err{};
     if (ok && b->reset(b.get(), options_.seed + 1000, o.data(), o.size(), &err) != RL_STATUS_OK) {
-      report_.fail(scope_, "env.state_round_trip", "reset of the second instance failed: " + message(err));
+      report_.fail(scope_, "env.state_round_trip",
+                   "reset of the second instance failed: " + message(err));
       return;
     }
     if (!ok) {
@@ -55,10 +55,13 @@ class EnvExtensionCheck : EnvContext {
     StringIn ix(x);
     rl_status_t st = ext->save(a.get(), &ox.c, &err);
     const char* what = "save";
-    if (st == RL_STATUS_OK) st = ext->load(b.get(), &ix.c, &err), what = "load into a second instance";
-    if (st == RL_STATUS_OK) st = ext->save(b.get(), &oy.c, &err), what = "save of the loaded instance";
+    if (st == RL_STATUS_OK)
+      st = ext->load(b.get(), &ix.c, &err), what = "load into a second instance";
+    if (st == RL_STATUS_OK)
+      st = ext->save(b.get(), &oy.c, &err), what = "save of the loaded instance";
     if (st != RL_STATUS_OK) {
-      report_.fail(scope_, "env.state_round_trip", std::string(what) + " returned " + status_text(st) + ": " + message(err));
+      report_.fail(scope_, "env.state_round_trip",
+                   std::string(what) + " returned " + status_text(st) + ": " + message(err));
       return;
     }
     report_.expect(x == y, scope_, "env.state_round_trip",
@@ -89,20 +92,24 @@ class EnvExtensionCheck : EnvContext {
     }
     uint64_t states = 0, actions = 0;
     rl_error_t err{};
-    const rl_status_t st = m->size ? m->size(env.get(), &states, &actions, &err) : RL_STATUS_INTERNAL;
+    const rl_status_t st =
+        m->size ? m->size(env.get(), &states, &actions, &err) : RL_STATUS_INTERNAL;
     if (st != RL_STATUS_OK || !m->outcomes) {
-      report_.fail(scope_, "env.model_size", m->size && m->outcomes ? "size returned " + status_text(st) + ": " + message(err)
-                                                                    : "the extension has a NULL function");
+      report_.fail(scope_, "env.model_size",
+                   m->size && m->outcomes ? "size returned " + status_text(st) + ": " + message(err)
+                                          : "the extension has a NULL function");
       return;
     }
     std::string size_problem;
     if (obs_.kind != RL_SPACE_DISCRETE || act_.kind != RL_SPACE_DISCRETE)
       size_problem = "a tabular model needs discrete observation and action spaces";
     else if (states != obs_.n || actions != act_.n)
-      size_problem = std::to_string(states) + " states x " + std::to_string(actions) + " actions, but the spaces are " +
-                     describe_space(obs_) + " and " + describe_space(act_);
+      size_problem = std::to_string(states) + " states x " + std::to_string(actions) +
+                     " actions, but the spaces are " + describe_space(obs_) + " and " +
+                     describe_space(act_);
     report_.expect(size_problem.empty(), scope_, "env.model_size",
-                   size_problem.empty() ? std::to_string(states) + " states x " + std::to_string(actions) + " actions, as the spaces"
+                   size_problem.empty() ? std::to_string(states) + " states x " +
+                                              std::to_string(actions) + " actions, as the spaces"
                                         : size_problem);
     if (!size_problem.empty()) return;
 
@@ -116,7 +123,8 @@ class EnvExtensionCheck : EnvContext {
         rl_status_t r = m->outcomes(env.get(), s, a, probe, 0, &count, &err);
         if (r != RL_STATUS_BUFFER_TOO_SMALL || count == 0) {
           if (buffer_problem.empty())
-            buffer_problem = sa + ": capacity 0 returned " + status_text(r) + " with count " + std::to_string(count) +
+            buffer_problem = sa + ": capacity 0 returned " + status_text(r) + " with count " +
+                             std::to_string(count) +
                              ", expected buffer too small (4) and the count";
           if (r != RL_STATUS_BUFFER_TOO_SMALL) count = 64;
           if (count == 0) count = 64;
@@ -126,18 +134,23 @@ class EnvExtensionCheck : EnvContext {
         r = m->outcomes(env.get(), s, a, out.data(), out.size(), &written, &err);
         if (r != RL_STATUS_OK || written > out.size()) {
           if (buffer_problem.empty())
-            buffer_problem = sa + ": capacity " + std::to_string(count) + " returned " + status_text(r) + ": " + message(err);
+            buffer_problem = sa + ": capacity " + std::to_string(count) + " returned " +
+                             status_text(r) + ": " + message(err);
           continue;
         }
         double sum = 0.0;
         for (size_t i = 0; i < written; ++i) {
           const auto& o = out[i];
-          if (probability_problem.empty() && !(o.probability >= 0.0 && std::isfinite(o.probability)))
-            probability_problem = sa + ": outcome " + std::to_string(i) + " has probability " + std::to_string(o.probability);
+          if (probability_problem.empty() &&
+              !(o.probability >= 0.0 && std::isfinite(o.probability)))
+            probability_problem = sa + ": outcome " + std::to_string(i) + " has probability " +
+                                  std::to_string(o.probability);
           if (probability_problem.empty() && !std::isfinite(o.reward))
-            probability_problem = sa + ": outcome " + std::to_string(i) + " has reward " + std::to_string(o.reward);
+            probability_problem =
+                sa + ": outcome " + std::to_string(i) + " has reward " + std::to_string(o.reward);
           if (next_problem.empty() && o.next_state >= states)
-            next_problem = sa + ": next state " + std::to_string(o.next_state) + " of " + std::to_string(states);
+            next_problem = sa + ": next state " + std::to_string(o.next_state) + " of " +
+                           std::to_string(states);
           sum += o.probability;
         }
         if (probability_problem.empty() && std::fabs(sum - 1.0) > 1e-9)
@@ -146,12 +159,17 @@ class EnvExtensionCheck : EnvContext {
     }
     const std::string all = "all " + std::to_string(states * actions) + " (s, a)";
     report_.expect(buffer_problem.empty(), scope_, "env.model_buffer_too_small",
-                   buffer_problem.empty() ? all + ": capacity 0 answers buffer too small with the count" : buffer_problem);
+                   buffer_problem.empty()
+                       ? all + ": capacity 0 answers buffer too small with the count"
+                       : buffer_problem);
     report_.expect(probability_problem.empty(), scope_, "env.model_probabilities",
-                   probability_problem.empty() ? all + ": probabilities >= 0 summing to 1 (within 1e-9), finite rewards"
-                                               : probability_problem);
+                   probability_problem.empty()
+                       ? all + ": probabilities >= 0 summing to 1 (within 1e-9), finite rewards"
+                       : probability_problem);
     report_.expect(next_problem.empty(), scope_, "env.model_next_states",
-                   next_problem.empty() ? all + ": next states in [0, " + std::to_string(states) + ")" : next_problem);
+                   next_problem.empty()
+                       ? all + ": next states in [0, " + std::to_string(states) + ")"
+                       : next_problem);
   }
 
   // RL_EXT_ENV_DISCRETE must give what step gives, value for value.
@@ -165,9 +183,10 @@ class EnvExtensionCheck : EnvContext {
     }
     if (obs_.kind != RL_SPACE_DISCRETE || act_.kind != RL_SPACE_DISCRETE || ext->step == nullptr) {
       report_.fail(scope_, "env.discrete_steps",
-                   ext->step == nullptr ? "the extension has a NULL function"
-                                        : "offered, but the spaces are " + describe_space(obs_) +
-                                              " -> " + describe_space(act_) + ", not both discrete");
+                   ext->step == nullptr
+                       ? "the extension has a NULL function"
+                       : "offered, but the spaces are " + describe_space(obs_) + " -> " +
+                             describe_space(act_) + ", not both discrete");
       return;
     }
     EnvRunner ra(a.get(), obs_, act_, options_.seed), rb(b.get(), obs_, act_, options_.seed);
@@ -179,7 +198,9 @@ class EnvExtensionCheck : EnvContext {
     }
     const std::string diff = first_difference(ra.events(), rb.events());
     report_.expect(diff.empty(), scope_, "env.discrete_steps",
-                   diff.empty() ? std::to_string(n) + " seeded random steps: the integer steps gave the same states, rewards and flags as step"
+                   diff.empty() ? std::to_string(n) +
+                                      " seeded random steps: the integer steps gave the same "
+                                      "states, rewards and flags as step"
                                 : "step and the integer step differ at " + diff);
   }
 
@@ -201,8 +222,9 @@ class EnvExtensionCheck : EnvContext {
     rl_error_t err{};
     const rl_status_t st = ext->render ? ext->render(env.get(), &out.c, &err) : RL_STATUS_INTERNAL;
     report_.expect(st == RL_STATUS_OK, scope_, "env.render_ansi",
-                   st == RL_STATUS_OK ? "rendered " + std::to_string(text.size()) + " bytes after 3 steps"
-                                      : "render returned " + status_text(st) + ": " + message(err));
+                   st == RL_STATUS_OK
+                       ? "rendered " + std::to_string(text.size()) + " bytes after 3 steps"
+                       : "render returned " + status_text(st) + ": " + message(err));
   }
 };
 

@@ -1,9 +1,8 @@
 #include "env_pool.hpp"
 
 #include <rl/host/errors.hpp>
-#include <rl/host/spaces.hpp>
 #include <rl/host/params.hpp>
-
+#include <rl/host/spaces.hpp>
 #include <set>
 
 namespace rl::host::check {
@@ -56,11 +55,19 @@ void EnvPool::add_library(const std::string& path, Report& report) {
   for (const auto* d : lib->descriptors()) {
     if (d->kind != RL_PLUGIN_ENVIRONMENT) continue;
     const std::string why = add(*lib->factory(), *d);
-    if (!why.empty()) report.fail("--env", std::string("env:") + d->id, "cannot be created with its parameters: " + why);
-    else ++added;
+    if (!why.empty())
+      report.fail("--env", std::string("env:") + d->id,
+                  "cannot be created with its parameters: " + why);
+    else
+      ++added;
   }
-  if (added == 0) report.fail("--env", "load", "'" + path + "' offers no environment that can be created with default parameters");
-  else report.pass("--env", "load", path + ": " + std::to_string(added) + " environment(s) whose spaces agents are also checked with");
+  if (added == 0)
+    report.fail("--env", "load",
+                "'" + path + "' offers no environment that can be created with default parameters");
+  else
+    report.pass("--env", "load",
+                path + ": " + std::to_string(added) +
+                    " environment(s) whose spaces agents are also checked with");
 }
 
 }  // namespace rl::host::check

@@ -2,15 +2,14 @@
 // agent checks borrow: from --env libraries and from the checked library.
 #pragma once
 
-#include "support.hpp"
-
+#include <memory>
 #include <rl/host/check.hpp>
 #include <rl/host/handles.hpp>
 #include <rl/host/plugin_library.hpp>
-
-#include <memory>
 #include <string>
 #include <vector>
+
+#include "support.hpp"
 
 namespace rl::host::check {
 

@@ -1,22 +1,26 @@
 #include "env_runner.hpp"
 
-#include <rl/host/seeds.hpp>
-
 #include <cstring>
+#include <rl/host/seeds.hpp>
 
 namespace rl::host::check {
 
 EnvRunner::EnvRunner(const rl_env_t* env, const rl_space_t& observation, const rl_space_t& action,
                      uint64_t seed)
-    : env_(env), observation_(observation), action_(action), rng_(derive(seed, "actions")),
+    : env_(env),
+      observation_(observation),
+      action_(action),
+      rng_(derive(seed, "actions")),
       seed_(seed) {}
 
 bool EnvRunner::reset() {
   EnvEvent e{true, derive(seed_, "reset", episode_++), {}, std::vector<double>(observation_.size)};
   rl_error_t err{};
-  const rl_status_t st = env_->reset(env_, e.seed, e.observation.data(), e.observation.size(), &err);
+  const rl_status_t st =
+      env_->reset(env_, e.seed, e.observation.data(), e.observation.size(), &err);
   if (st != RL_STATUS_OK) {
-    error_ = "reset(" + std::to_string(e.seed) + ") returned " + status_text(st) + ": " + message(err);
+    error_ =
+        "reset(" + std::to_string(e.seed) + ") returned " + status_text(st) + ": " + message(err);
     return false;
   }
   events_.push_back(std::move(e));
@@ -75,10 +79,11 @@ std::string first_difference(const std::vector<EnvEvent>& a, const std::vector<E
   const size_t n = std::min(a.size(), b.size());
   for (size_t i = 0; i < n; ++i) {
     const EnvEvent &x = a[i], &y = b[i];
-    const std::string at = (x.is_reset ? "reset(" + std::to_string(x.seed) + ")" : "step")
-                           + " (call " + std::to_string(i + 1) + ")";
+    const std::string at = (x.is_reset ? "reset(" + std::to_string(x.seed) + ")" : "step") +
+                           " (call " + std::to_string(i + 1) + ")";
     if (!same_bits(x.observation, y.observation))
-      return at + ": observation " + values_text(x.observation) + " vs " + values_text(y.observation);
+      return at + ": observation " + values_text(x.observation) + " vs " +
+             values_text(y.observation);
     if (std::memcmp(&x.reward, &y.reward, sizeof(double)) != 0)
       return at + ": reward " + std::to_string(x.reward) + " vs " + std::to_string(y.reward);
     if (x.terminated != y.terminated || x.truncated != y.truncated)
@@ -87,7 +92,8 @@ std::string first_difference(const std::vector<EnvEvent>& a, const std::vector<E
              std::to_string(y.truncated);
   }
   if (a.size() != b.size())
-    return "one run made " + std::to_string(a.size()) + " calls, the other " + std::to_string(b.size());
+    return "one run made " + std::to_string(a.size()) + " calls, the other " +
+           std::to_string(b.size());
   return "";
 }
 

@@ -2,21 +2,21 @@
 // records everything it reports, so that two runs can be compared.
 #pragma once
 
-#include "support.hpp"
-
 #include <rl/plugin.h>
-#include <rl/sdk/random.hpp>
 
+#include <rl/sdk/random.hpp>
 #include <string>
 #include <vector>
+
+#include "support.hpp"
 
 namespace rl::host::check {
 
 // One reset or step as the environment reported it.
 struct EnvEvent {
   bool is_reset;
-  uint64_t seed;                 // reset seed (resets only)
-  std::vector<double> action;    // steps only
+  uint64_t seed;               // reset seed (resets only)
+  std::vector<double> action;  // steps only
   std::vector<double> observation;
   double reward = 0.0;
   uint8_t terminated = 0, truncated = 0;

@@ -1,14 +1,16 @@
-#include <rl/host/check.hpp>
-
 #include <algorithm>
+#include <rl/host/check.hpp>
 
 namespace rl::host::check {
 
 const char* verdict_name(Verdict v) {
   switch (v) {
-    case Verdict::Pass: return "PASS";
-    case Verdict::Fail: return "FAIL";
-    case Verdict::Skip: return "SKIP";
+    case Verdict::Pass:
+      return "PASS";
+    case Verdict::Fail:
+      return "FAIL";
+    case Verdict::Skip:
+      return "SKIP";
   }
   return "?";
 }

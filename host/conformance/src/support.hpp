@@ -8,10 +8,11 @@
 #include <rl/host/calls.hpp>
 #include <rl/host/check.hpp>
 #include <rl/host/params.hpp>
-#include "streams.hpp"
 #include <rl/sdk/random.hpp>
 #include <string>
 #include <vector>
+
+#include "streams.hpp"
 
 namespace rl::host::check {
 

@@ -40,8 +40,9 @@ int verdict_rank(const std::string& verdict) {
 }
 
 std::string host_version() {
-  return std::string("rlhost ") + kVersion + " (plugin ABI " + std::to_string(RL_ABI_VERSION_MAJOR) + "." +
-         std::to_string(RL_ABI_VERSION_MINOR) + "." + std::to_string(RL_ABI_VERSION_PATCH) + ")";
+  return std::string("rlhost ") + kVersion + " (plugin ABI " +
+         std::to_string(RL_ABI_VERSION_MAJOR) + "." + std::to_string(RL_ABI_VERSION_MINOR) + "." +
+         std::to_string(RL_ABI_VERSION_PATCH) + ")";
 }
 
 namespace {

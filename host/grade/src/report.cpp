@@ -59,7 +59,8 @@ struct ScenarioRuns {
 };
 
 // Collects the runs of `sc`, adding a note for each that went wrong.
-ScenarioRuns collect(const ScenarioInfo& sc, const std::vector<GradeRun>& runs, std::string& notes) {
+ScenarioRuns collect(const ScenarioInfo& sc, const std::vector<GradeRun>& runs,
+                     std::string& notes) {
   ScenarioRuns m;
   for (const auto& r : runs)
     if (r.scenario == sc.name) m.runs.push_back(&r);

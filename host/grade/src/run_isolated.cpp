@@ -4,10 +4,10 @@
 #include <cmath>
 #include <cstring>
 #include <rl/host/errors.hpp>
-#include <rl/isolation/isolated_source.hpp>
 #include <rl/host/results.hpp>
 #include <rl/host/runner.hpp>
 #include <rl/host/seeds.hpp>
+#include <rl/isolation/isolated_source.hpp>
 
 #include "grade_internal.hpp"
 
@@ -51,8 +51,8 @@ GradeRun run_isolated(const std::string& submission_path, const Scenario& scenar
   run.seed = scenario.seed;
   run.host_version = host_version();
   run.checks = checks_of(scenario);
-  auto source = std::make_shared<isolation::IsolatedAgents>(std::vector<std::string>{}, options.limits,
-                                                 options.worker_path);
+  auto source = std::make_shared<isolation::IsolatedAgents>(std::vector<std::string>{},
+                                                            options.limits, options.worker_path);
   RunOptions ro;
   ro.agent_override = submission_path;
   ro.agent_source = source;

@@ -1,28 +1,38 @@
 // The proxy agent: each rl_agent_t call becomes one round trip to the worker.
-#include <rl/isolation/isolated_agent.hpp>
-#include <rl/host/calls.hpp>
-
-#include "process.hpp"
+#include <unistd.h>
 
 #include <cstdio>
-#include <deque>
 #include <cstring>
-#include <unistd.h>
+#include <deque>
+#include <rl/host/calls.hpp>
+#include <rl/isolation/isolated_agent.hpp>
+
+#include "process.hpp"
 
 namespace rl::isolation {
 
 std::string_view verdict_name(Verdict v) {
   switch (v) {
-    case Verdict::internal_error: return "internal_error";
-    case Verdict::time_limit: return "time_limit";
-    case Verdict::idle_limit: return "idle_limit";
-    case Verdict::memory_limit: return "memory_limit";
-    case Verdict::output_limit: return "output_limit";
-    case Verdict::security_violation: return "security_violation";
-    case Verdict::runtime_error: return "runtime_error";
-    case Verdict::protocol_error: return "protocol_error";
-    case Verdict::load_error: return "load_error";
-    case Verdict::ok: return "ok";
+    case Verdict::internal_error:
+      return "internal_error";
+    case Verdict::time_limit:
+      return "time_limit";
+    case Verdict::idle_limit:
+      return "idle_limit";
+    case Verdict::memory_limit:
+      return "memory_limit";
+    case Verdict::output_limit:
+      return "output_limit";
+    case Verdict::security_violation:
+      return "security_violation";
+    case Verdict::runtime_error:
+      return "runtime_error";
+    case Verdict::protocol_error:
+      return "protocol_error";
+    case Verdict::load_error:
+      return "load_error";
+    case Verdict::ok:
+      return "ok";
   }
   return "unknown";
 }
@@ -65,7 +75,8 @@ std::string status_text(rl_status_t st, const rl_error_t& err) {
 // checks it and encodes it for the worker. Returns false with `error` set
 // when the model fails or exceeds wire::kMaxModel encoded bytes.
 bool read_env_model(const rl_host_t* host, std::vector<uint8_t>& bytes, std::string& error) {
-  const auto* ext = host != nullptr ? rl::host::find_extension<rl_host_env_model_t>(*host) : nullptr;
+  const auto* ext =
+      host != nullptr ? rl::host::find_extension<rl_host_env_model_t>(*host) : nullptr;
   if (ext == nullptr) return true;  // none offered
   const std::string what = "the environment's tabular model (for the agent's worker): ";
   wire::EnvModel m;
@@ -76,15 +87,17 @@ bool read_env_model(const rl_host_t* host, std::vector<uint8_t>& bytes, std::str
     return false;
   }
   if (m.states == 0 || m.actions == 0) {
-    error = what + "it has " + std::to_string(m.states) + " states and " + std::to_string(m.actions) + " actions";
+    error = what + "it has " + std::to_string(m.states) + " states and " +
+            std::to_string(m.actions) + " actions";
     return false;
   }
   const uint64_t cap = wire::kMaxModel;
   uint64_t need = wire::kModelHeaderBytes;
   auto too_large = [&] {
-    error = what + "a model of " + std::to_string(m.states) + " states and " + std::to_string(m.actions) +
-            " actions takes more than " + std::to_string(cap >> 20) +
-            " MiB to send; isolated agents are offered models of up to " + std::to_string(cap >> 20) + " MiB";
+    error = what + "a model of " + std::to_string(m.states) + " states and " +
+            std::to_string(m.actions) + " actions takes more than " + std::to_string(cap >> 20) +
+            " MiB to send; isolated agents are offered models of up to " +
+            std::to_string(cap >> 20) + " MiB";
     return false;
   };
   // Each (s, a) needs a count and at least one outcome.
@@ -109,7 +122,8 @@ bool read_env_model(const rl_host_t* host, std::vector<uint8_t>& bytes, std::str
             return !too_many;
           });
       if (too_many) return too_large();
-      const std::string where = "state " + std::to_string(s) + ", action " + std::to_string(a) + ": ";
+      const std::string where =
+          "state " + std::to_string(s) + ", action " + std::to_string(a) + ": ";
       if (st != RL_STATUS_OK) {
         error = what + where + "outcomes failed (" + status_text(st, err) + ")";
         return false;
@@ -154,7 +168,9 @@ struct IsolatedAgent::Impl {
 
   static Impl& of(const rl_agent_t* a) { return *static_cast<Impl*>(a->data); }
 
-  double* shm_doubles(size_t offset) const { return reinterpret_cast<double*>(worker.shm() + offset); }
+  double* shm_doubles(size_t offset) const {
+    return reinterpret_cast<double*>(worker.shm() + offset);
+  }
 
   // One round trip; passes the agent's own status through.
   rl_status_t roundtrip(wire::Op op, const char* phase, rl_error_t* err) {
@@ -171,7 +187,8 @@ struct IsolatedAgent::Impl {
     try {
       r = wire::check_reply(reply.reply, worker.last_call());
     } catch (const wire::DecodeError& e) {
-      worker.breach(Verdict::protocol_error, std::string("bad reply to ") + phase + ": " + e.what());
+      worker.breach(Verdict::protocol_error,
+                    std::string("bad reply to ") + phase + ": " + e.what());
       write_error(err, worker.stopped_message());
       return RL_STATUS_INTERNAL;
     }
@@ -181,7 +198,8 @@ struct IsolatedAgent::Impl {
           worker.peak_virtual_bytes() >= worker_limits.memory_bytes / 4 * 3) {
         worker.breach(Verdict::memory_limit, "ran out of its memory cap of " +
                                                  std::to_string(worker_limits.memory_bytes >> 20) +
-                                                 " MiB during " + phase + " (\"" + r.message + "\")");
+                                                 " MiB during " + phase + " (\"" + r.message +
+                                                 "\")");
         write_error(err, worker.stopped_message());
         return RL_STATUS_INTERNAL;
       }
@@ -201,9 +219,10 @@ struct IsolatedAgent::Impl {
                            double* action, size_t action_len, rl_error_t* err) {
     auto& s = of(a);
     if (obs_len != s.layout.obs || action_len != s.layout.act) {
-      write_error(err, "act: the observation has " + std::to_string(obs_len) + " and the action buffer " +
-                           std::to_string(action_len) + " elements; the spaces need " +
-                           std::to_string(s.layout.obs) + " and " + std::to_string(s.layout.act));
+      write_error(err, "act: the observation has " + std::to_string(obs_len) +
+                           " and the action buffer " + std::to_string(action_len) +
+                           " elements; the spaces need " + std::to_string(s.layout.obs) + " and " +
+                           std::to_string(s.layout.act));
       return RL_STATUS_INVALID_ARGUMENT;
     }
     if (s.worker.alive()) {
@@ -231,7 +250,8 @@ struct IsolatedAgent::Impl {
     if (s.worker.alive()) {
       std::memcpy(s.shm_doubles(s.layout.observation_offset()), t->next_observation,
                   t->observation_length * sizeof(double));
-      std::memcpy(s.shm_doubles(s.layout.action_in_offset()), t->action, t->action_length * sizeof(double));
+      std::memcpy(s.shm_doubles(s.layout.action_in_offset()), t->action,
+                  t->action_length * sizeof(double));
       auto* b = s.worker.block();
       b->reward = t->reward;
       b->terminated = t->terminated;
@@ -248,7 +268,8 @@ struct IsolatedAgent::Impl {
   uint32_t extensions = 0;
   std::deque<std::string> metric_names;  // stable storage for rl_metric_t.name
 
-  rl_status_t ext_call(const wire::ExtRequest& req, wire::ExtReply& reply, const char* phase, rl_error_t* err) {
+  rl_status_t ext_call(const wire::ExtRequest& req, wire::ExtReply& reply, const char* phase,
+                       rl_error_t* err) {
     if (!worker.send(wire::Msg::ext_request, wire::encode_ext_request(req))) {
       write_error(err, worker.stopped_message());
       return RL_STATUS_INTERNAL;
@@ -263,7 +284,8 @@ struct IsolatedAgent::Impl {
     try {
       reply = wire::decode_ext_reply(bytes.data(), bytes.size());
     } catch (const wire::DecodeError& e) {
-      worker.breach(Verdict::protocol_error, std::string("bad reply to ") + phase + ": " + e.what());
+      worker.breach(Verdict::protocol_error,
+                    std::string("bad reply to ") + phase + ": " + e.what());
       write_error(err, worker.stopped_message());
       return RL_STATUS_INTERNAL;
     }
@@ -275,8 +297,8 @@ struct IsolatedAgent::Impl {
       if (n == name) return n.c_str();
     return metric_names.emplace_back(name).c_str();
   }
-  static rl_status_t metrics_c(const rl_agent_t* a, rl_metric_t* out, size_t capacity, size_t* count,
-                               rl_error_t* err) {
+  static rl_status_t metrics_c(const rl_agent_t* a, rl_metric_t* out, size_t capacity,
+                               size_t* count, rl_error_t* err) {
     auto& s = of(a);
     wire::ExtReply reply;
     const rl_status_t st = s.ext_call({wire::Ext::metrics, {}}, reply, "metrics", err);
@@ -336,7 +358,8 @@ struct IsolatedAgent::Impl {
     if (st != RL_STATUS_OK) return st;
     const std::string bad = wire::check_tabular_values(reply.values, reply.greedy, act.c);
     if (!bad.empty()) {
-      worker.breach(Verdict::protocol_error, "agent '" + agent_id + "' returned invalid tabular values: " + bad);
+      worker.breach(Verdict::protocol_error,
+                    "agent '" + agent_id + "' returned invalid tabular values: " + bad);
       write_error(err, worker.stopped_message());
       return RL_STATUS_INTERNAL;
     }
@@ -358,8 +381,8 @@ struct IsolatedAgent::Impl {
     return st;
   }
   template <class T>
-  static rl_status_t copy_table(const rl_agent_t* a, std::vector<T> Impl::*table, const char* what, T* out,
-                                size_t length, rl_error_t* err) {
+  static rl_status_t copy_table(const rl_agent_t* a, std::vector<T> Impl::*table, const char* what,
+                                T* out, size_t length, rl_error_t* err) {
     auto& s = of(a);
     rl_status_t st = s.fetch_values("tabular values", err);
     if (st == RL_STATUS_OK) st = s.check_length(length, what, err);
@@ -379,7 +402,8 @@ struct IsolatedAgent::Impl {
     static constexpr rl_agent_tabular_values_t tabular{&value_states_c, &values_c, &greedy_c};
     const auto& s = of(a);
     if (std::strcmp(id, RL_EXT_AGENT_STATE) == 0 && (s.extensions & wire::kHasState)) return &state;
-    if (std::strcmp(id, RL_EXT_AGENT_METRICS) == 0 && (s.extensions & wire::kHasMetrics)) return &metrics;
+    if (std::strcmp(id, RL_EXT_AGENT_METRICS) == 0 && (s.extensions & wire::kHasMetrics))
+      return &metrics;
     // Greedy actions are checked against the action space: a discrete one.
     if (std::strcmp(id, RL_EXT_AGENT_TABULAR_VALUES) == 0 && (s.extensions & wire::kHasValues) &&
         s.act.c.kind == RL_SPACE_DISCRETE)
@@ -459,8 +483,8 @@ std::unique_ptr<IsolatedAgent> IsolatedAgent::spawn(const AgentSpec& spec) {
     s.name = d->name;
     s.version = d->version;
     s.description = d->description;
-    s.descriptor = {d->abi_version, s.id.c_str(), s.name.c_str(), s.version.c_str(), RL_PLUGIN_AGENT,
-                    s.description.c_str(), nullptr, 0};
+    s.descriptor = {d->abi_version,  s.id.c_str(),          s.name.c_str(), s.version.c_str(),
+                    RL_PLUGIN_AGENT, s.description.c_str(), nullptr,        0};
   }
   if (!s.worker.receive(wire::Msg::created, bytes, "create_agent")) return agent;
   wire::Created created;
@@ -473,19 +497,21 @@ std::unique_ptr<IsolatedAgent> IsolatedAgent::spawn(const AgentSpec& spec) {
   if (created.status != RL_STATUS_OK) {
     const std::string m = "create_agent('" + spec.agent_id + "') failed: " + created.message;
     if (created.asked_for_model && !model_error.empty())  // the host's fault, not the agent's
-      s.worker.breach(Verdict::internal_error, m + " (the host offered no model: " + model_error + ")");
+      s.worker.breach(Verdict::internal_error,
+                      m + " (the host offered no model: " + model_error + ")");
     else
       s.worker.breach(Verdict::runtime_error, m);
     return agent;
   }
   s.created = true;
   s.extensions = created.extensions;
-  s.proxy = {&s.descriptor, &s, &Impl::destroy_c, &Impl::begin_c, &Impl::act_c,
+  s.proxy = {&s.descriptor,    &s,           &Impl::destroy_c,  &Impl::begin_c, &Impl::act_c,
              &Impl::observe_c, &Impl::end_c, &Impl::extension_c};
   return agent;
 }
 
-PluginInfo inspect_plugin(const std::string& plugin_path, const Limits& limits, const std::string& worker_path) {
+PluginInfo inspect_plugin(const std::string& plugin_path, const Limits& limits,
+                          const std::string& worker_path) {
   PluginInfo info;
   WorkerProcess w;
   wire::Config config;
@@ -503,7 +529,8 @@ PluginInfo inspect_plugin(const std::string& plugin_path, const Limits& limits, 
     config.observation_space = sp.bytes();
     config.action_space = sp.bytes();
   }
-  if (w.start(worker_path.empty() ? default_worker_path() : worker_path, plugin_path, config, {1, 1})) {
+  if (w.start(worker_path.empty() ? default_worker_path() : worker_path, plugin_path, config,
+              {1, 1})) {
     std::vector<uint8_t> bytes;
     if (w.receive(wire::Msg::loaded, bytes, "loading")) {
       try {

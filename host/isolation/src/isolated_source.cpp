@@ -1,10 +1,11 @@
 #include <algorithm>
 #include <filesystem>
 #include <rl/host/errors.hpp>
-#include <rl/isolation/isolated_source.hpp>
 #include <rl/host/plugin_library.hpp>
-#include "suggest.hpp"
+#include <rl/isolation/isolated_source.hpp>
 #include <system_error>
+
+#include "suggest.hpp"
 
 namespace fs = std::filesystem;
 
@@ -14,8 +15,8 @@ namespace {
 
 std::string failure(const std::string& path, const Outcome& o) {
   return "agent plugin '" + path +
-         "' (inspected in a sandboxed worker): " + std::string(verdict_name(o.verdict)) +
-         ": " + o.message;
+         "' (inspected in a sandboxed worker): " + std::string(verdict_name(o.verdict)) + ": " +
+         o.message;
 }
 
 }  // namespace
@@ -69,20 +70,21 @@ const rl_plugin_descriptor_t& IsolatedAgents::resolve(const std::string& plugin,
       const auto it = std::find_if(info_.descriptors.begin(), info_.descriptors.end(),
                                    [&](const auto& d) { return d.id == id; });
       if (it == info_.descriptors.end())
-        throw host::UsageError("plugin file '" + p.string() + "' holds no plugin with id '" + id + "'" +
-                         host::did_you_mean(id, ids) + "; it holds: " + host::join(ids, ", "));
+        throw host::UsageError("plugin file '" + p.string() + "' holds no plugin with id '" + id +
+                               "'" + host::did_you_mean(id, ids) +
+                               "; it holds: " + host::join(ids, ", "));
       if (it->kind != RL_PLUGIN_AGENT)
         throw host::UsageError("plugin '" + id + "' in '" + p.string() + "' is an " +
-                         host::kind_name(it->kind) + ", but an agent is needed here");
+                               host::kind_name(it->kind) + ", but an agent is needed here");
       set_descriptor(*it);
     } else if (agents.size() == 1) {
       set_descriptor(*agents[0]);
     } else if (agents.empty()) {
       throw host::UsageError("plugin file '" + p.string() + "' holds no agent plugin");
     } else {
-      throw host::UsageError(
-          "plugin file '" + p.string() +
-          "' holds several agent plugins; choose one with id = \"...\": " + host::join(agent_ids, ", "));
+      throw host::UsageError("plugin file '" + p.string() +
+                             "' holds several agent plugins; choose one with id = \"...\": " +
+                             host::join(agent_ids, ", "));
     }
     return descriptor_;
   }
@@ -103,8 +105,8 @@ const rl_plugin_descriptor_t& IsolatedAgents::resolve(const std::string& plugin,
       for (const auto& d : info_.descriptors) {
         if (d.id == plugin) {
           if (d.kind != RL_PLUGIN_AGENT)
-            throw host::UsageError("plugin '" + plugin + "' (" + f + ") is an " + host::kind_name(d.kind) +
-                             ", but an agent is needed here");
+            throw host::UsageError("plugin '" + plugin + "' (" + f + ") is an " +
+                                   host::kind_name(d.kind) + ", but an agent is needed here");
           set_descriptor(d);
           return descriptor_;
         }
@@ -138,8 +140,8 @@ void IsolatedAgents::set_descriptor(const DescriptorInfo& d) {
 }
 
 host::AgentHandle IsolatedAgents::create(const host::ParamSet& params, const rl_space_t& obs,
-                                   const rl_space_t& act, const host::HostServices& host,
-                                   uint64_t seed) {
+                                         const rl_space_t& act, const host::HostServices& host,
+                                         uint64_t seed) {
   AgentSpec spec;
   spec.plugin_path = file_;
   spec.agent_id = chosen_.id;
@@ -155,7 +157,7 @@ host::AgentHandle IsolatedAgents::create(const host::ParamSet& params, const rl_
   if (a == nullptr) {
     const auto& o = agent_->outcome();
     throw host::PluginError("agent '" + chosen_.id + "': create failed in its sandboxed worker (" +
-                      std::string(verdict_name(o.verdict)) + "): " + o.message);
+                            std::string(verdict_name(o.verdict)) + "): " + o.message);
   }
   return host::AgentHandle(a);
 }

@@ -1,24 +1,25 @@
 #include "process.hpp"
 
-#include "futex.hpp"
-#include "worker_contract.hpp"
+#include <fcntl.h>
+#include <poll.h>
+#include <sched.h>
+#include <spawn.h>
+#include <sys/mman.h>
+#include <sys/socket.h>
+#include <sys/wait.h>
+#include <time.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <atomic>
 #include <cerrno>
 #include <csignal>
 #include <cstring>
-#include <fcntl.h>
 #include <fstream>
-#include <poll.h>
-#include <sched.h>
-#include <spawn.h>
 #include <sstream>
-#include <sys/mman.h>
-#include <sys/socket.h>
-#include <sys/wait.h>
-#include <time.h>
-#include <unistd.h>
+
+#include "futex.hpp"
+#include "worker_contract.hpp"
 
 namespace rl::isolation {
 
@@ -203,8 +204,8 @@ bool WorkerProcess::receive(wire::Msg want, std::vector<uint8_t>& payload, const
       const double cpu = server_cpu() - cpu0;
       const bool idle = server_busy() - busy0 < 0.5 * wall;
       breach(idle ? Verdict::idle_limit : Verdict::time_limit,
-             "no answer within " + std::to_string(wall).substr(0, 5) + " s during " + phase_text(phase) +
-                 " (CPU " + std::to_string(cpu).substr(0, 5) + " s)");
+             "no answer within " + std::to_string(wall).substr(0, 5) + " s during " +
+                 phase_text(phase) + " (CPU " + std::to_string(cpu).substr(0, 5) + " s)");
       return false;
     }
     pollfd fds[2] = {{control_, POLLIN, 0}, {status_, POLLIN, 0}};
@@ -218,12 +219,14 @@ bool WorkerProcess::receive(wire::Msg want, std::vector<uint8_t>& payload, const
       const int got = wire::recv_frame(control_, type, payload, deadline);
       if (got == 1 && type == want) return true;
       if (got == 1) {
-        breach(Verdict::protocol_error, "unexpected message " + std::to_string(static_cast<uint32_t>(type)) +
+        breach(Verdict::protocol_error, "unexpected message " +
+                                            std::to_string(static_cast<uint32_t>(type)) +
                                             " from the worker during " + phase_text(phase));
         return false;
       }
       if (got == -1) {
-        breach(Verdict::protocol_error, "malformed message from the worker during " + phase_text(phase));
+        breach(Verdict::protocol_error,
+               "malformed message from the worker during " + phase_text(phase));
         return false;
       }
       if (got == 0) fds[0].revents = POLLHUP;  // fall through to the death check below
@@ -292,15 +295,17 @@ bool WorkerProcess::call(const char* phase, wire::CallBlock& copy) {
         const bool idle = server_busy() - busy0 < 0.5 * wall;
         const bool whole_run = deadline == run_deadline_ns_;
         breach(idle ? Verdict::idle_limit : Verdict::time_limit,
-               std::string(whole_run ? "the run's wall-clock deadline passed" : "no reply within the per-call deadline") +
-                   " during " + phase_text(phase) + " (" + std::to_string(wall).substr(0, 5) + " s wall, " +
-                   std::to_string(cpu).substr(0, 5) + " s CPU)");
+               std::string(whole_run ? "the run's wall-clock deadline passed"
+                                     : "no reply within the per-call deadline") +
+                   " during " + phase_text(phase) + " (" + std::to_string(wall).substr(0, 5) +
+                   " s wall, " + std::to_string(cpu).substr(0, 5) + " s CPU)");
         return false;
       }
     }
   }
   std::memcpy(&copy.reply, &block_->reply, offsetof(wire::ReplyBytes, message));
-  if (copy.reply.status != RL_STATUS_OK) std::memcpy(copy.reply.message, block_->reply.message, sizeof copy.reply.message);
+  if (copy.reply.status != RL_STATUS_OK)
+    std::memcpy(copy.reply.message, block_->reply.message, sizeof copy.reply.message);
   return true;
 }
 
@@ -308,7 +313,8 @@ bool WorkerProcess::read_report(wire::ExitReport& r, int64_t deadline_ns) {
   if (status_ < 0) return false;
   wire::Msg type{};
   std::vector<uint8_t> bytes;
-  if (wire::recv_frame(status_, type, bytes, deadline_ns) != 1 || type != wire::Msg::exit_report) return false;
+  if (wire::recv_frame(status_, type, bytes, deadline_ns) != 1 || type != wire::Msg::exit_report)
+    return false;
   try {
     r = wire::decode_exit_report(bytes.data(), bytes.size());
   } catch (const wire::DecodeError&) {
@@ -337,7 +343,9 @@ std::string last_lines(const std::string& tail) {
 
 void WorkerProcess::record_exit(const wire::ExitReport& r, const char* phase) {
   const std::string during = " during " + phase_text(phase);
-  const double cpu_cap = limits_.cpu_seconds < 1 ? 1 : static_cast<double>(static_cast<long>(limits_.cpu_seconds + 0.999));
+  const double cpu_cap = limits_.cpu_seconds < 1
+                             ? 1
+                             : static_cast<double>(static_cast<long>(limits_.cpu_seconds + 0.999));
   Verdict v;
   std::string m;
   if (r.violation_syscall >= 0 || r.signal == SIGSYS) {
@@ -347,10 +355,12 @@ void WorkerProcess::record_exit(const wire::ExitReport& r, const char* phase) {
     m += during + ": the sandbox allows no exec, network socket, ptrace, namespace or mount";
   } else if (r.output_exceeded) {
     v = Verdict::output_limit;
-    m = "wrote more than " + std::to_string(limits_.output_bytes) + " bytes to stdout/stderr" + during;
+    m = "wrote more than " + std::to_string(limits_.output_bytes) + " bytes to stdout/stderr" +
+        during;
   } else if (r.signal == SIGXFSZ) {
     v = Verdict::output_limit;
-    m = "wrote a file beyond the size limit of " + std::to_string(limits_.file_bytes) + " bytes" + during;
+    m = "wrote a file beyond the size limit of " + std::to_string(limits_.file_bytes) + " bytes" +
+        during;
   } else if (r.signal == SIGXCPU || (r.signal == SIGKILL && r.cpu_seconds >= 0.95 * cpu_cap)) {
     v = Verdict::time_limit;
     m = "used up its CPU budget of " + std::to_string(static_cast<long>(cpu_cap)) + " s" + during;
@@ -358,16 +368,18 @@ void WorkerProcess::record_exit(const wire::ExitReport& r, const char* phase) {
              (r.peak_rss_bytes >= limits_.memory_bytes / 4 * 3 ||
               peak_virtual_bytes() >= limits_.memory_bytes / 10 * 9)) {
     v = Verdict::memory_limit;
-    m = "ran out of its memory cap of " + std::to_string(limits_.memory_bytes >> 20) + " MiB" + during +
-        " (peak resident " + std::to_string(r.peak_rss_bytes >> 20) + " MiB)";
+    m = "ran out of its memory cap of " + std::to_string(limits_.memory_bytes >> 20) + " MiB" +
+        during + " (peak resident " + std::to_string(r.peak_rss_bytes >> 20) + " MiB)";
   } else if (r.exited && r.code == worker::kExitClean && phase != nullptr &&
              (std::strcmp(phase, "shutdown") == 0 || std::strcmp(phase, "inspection") == 0)) {
     return;  // a clean end
   } else if (r.exited) {
-    v = std::strcmp(phase_text(phase).c_str(), "loading") == 0 ? Verdict::load_error : Verdict::runtime_error;
+    v = std::strcmp(phase_text(phase).c_str(), "loading") == 0 ? Verdict::load_error
+                                                               : Verdict::runtime_error;
     m = "the worker exited with code " + std::to_string(r.code) + during;
   } else {
-    v = std::strcmp(phase_text(phase).c_str(), "loading") == 0 ? Verdict::load_error : Verdict::runtime_error;
+    v = std::strcmp(phase_text(phase).c_str(), "loading") == 0 ? Verdict::load_error
+                                                               : Verdict::runtime_error;
     m = "killed by signal " + signal_description(r.signal) + during;
     if (v == Verdict::load_error) m += " (a load-time constructor of the library crashed)";
   }
@@ -404,7 +416,8 @@ void WorkerProcess::breach(Verdict verdict, const std::string& message) {
   }
   Verdict v = verdict;
   std::string m = message;
-  if (got && rep.violation_syscall >= 0 && static_cast<int>(Verdict::security_violation) < static_cast<int>(v)) {
+  if (got && rep.violation_syscall >= 0 &&
+      static_cast<int>(Verdict::security_violation) < static_cast<int>(v)) {
     v = Verdict::security_violation;
     m = "killed for a forbidden system call (number " + std::to_string(rep.violation_syscall) + ")";
   }
@@ -450,7 +463,8 @@ void WorkerProcess::finish_times() {
 double WorkerProcess::server_cpu() const {
   clockid_t clock;
   timespec ts;
-  if (server_pid_ <= 0 || ::clock_getcpuclockid(server_pid_, &clock) != 0 || ::clock_gettime(clock, &ts) != 0)
+  if (server_pid_ <= 0 || ::clock_getcpuclockid(server_pid_, &clock) != 0 ||
+      ::clock_gettime(clock, &ts) != 0)
     return 0.0;
   return static_cast<double>(ts.tv_sec) + static_cast<double>(ts.tv_nsec) * 1e-9;
 }
@@ -473,7 +487,8 @@ uint64_t WorkerProcess::peak_virtual_bytes() const {
 }
 
 std::string WorkerProcess::stopped_message() const {
-  return "the agent's worker has stopped (" + std::string(verdict_name(outcome_.verdict)) + "): " + outcome_.message;
+  return "the agent's worker has stopped (" + std::string(verdict_name(outcome_.verdict)) +
+         "): " + outcome_.message;
 }
 
 }  // namespace rl::isolation

@@ -3,9 +3,9 @@
 // it, and turn how it ended into a verdict.
 #pragma once
 
-#include "wire.hpp"
-
 #include <sys/types.h>
+
+#include "wire.hpp"
 
 namespace rl::isolation {
 

@@ -12,16 +12,16 @@ constexpr int kControlFd = 3, kShmFd = 4, kStatusFd = 5, kPluginFd = 6;
 // Exit codes of the worker's processes. Any other code is the plugin's own
 // (it called exit), and the host reports it as given.
 enum WorkerExit : int {
-  kExitClean = 0,          // done: inspected, destroyed, or create failed (and was reported)
-  kExitNoConfig = 90,      // outer: the host's first message was not a configuration
-  kExitBadConfig = 91,     // outer: the configuration did not decode
-  kExitForkInit = 92,      // outer: the init could not be forked
-  kExitInitKilled = 93,    // outer: the init was killed by a signal
-  kExitPipe = 94,          // init: no pipe for the server's output
-  kExitForkServer = 95,    // init: the server could not be forked
-  kExitSendFailed = 96,    // server: a message to the host could not be sent
-  kExitMapFailed = 97,     // server: the shared memory could not be mapped
-  kExitProtocol = 98,      // server: the host sent something other than the message due
+  kExitClean = 0,        // done: inspected, destroyed, or create failed (and was reported)
+  kExitNoConfig = 90,    // outer: the host's first message was not a configuration
+  kExitBadConfig = 91,   // outer: the configuration did not decode
+  kExitForkInit = 92,    // outer: the init could not be forked
+  kExitInitKilled = 93,  // outer: the init was killed by a signal
+  kExitPipe = 94,        // init: no pipe for the server's output
+  kExitForkServer = 95,  // init: the server could not be forked
+  kExitSendFailed = 96,  // server: a message to the host could not be sent
+  kExitMapFailed = 97,   // server: the shared memory could not be mapped
+  kExitProtocol = 98,    // server: the host sent something other than the message due
 };
 
 }  // namespace rl::isolation::worker

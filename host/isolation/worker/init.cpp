@@ -1,10 +1,4 @@
 // The init of the worker's PID namespace: supervises the server (pid 2).
-#include "../src/futex.hpp"
-#include "worker.hpp"
-
-#include <cerrno>
-#include <csignal>
-#include <cstring>
 #include <fcntl.h>
 #include <poll.h>
 #include <sys/mman.h>
@@ -13,6 +7,13 @@
 #include <sys/signalfd.h>
 #include <sys/wait.h>
 #include <unistd.h>
+
+#include <cerrno>
+#include <csignal>
+#include <cstring>
+
+#include "../src/futex.hpp"
+#include "worker.hpp"
 
 namespace rl::isolation::worker {
 

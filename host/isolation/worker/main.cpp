@@ -1,10 +1,11 @@
 // rlworker — the outer process; see worker.hpp.
-#include "worker.hpp"
-
-#include <cstdlib>
 #include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
+
+#include <cstdlib>
+
+#include "worker.hpp"
 
 using namespace rl::isolation;
 
@@ -13,7 +14,8 @@ int main() {
   ::clearenv();
   wire::Msg type{};
   std::vector<uint8_t> bytes;
-  if (wire::recv_frame(worker::kControlFd, type, bytes, 0) != 1 || type != wire::Msg::config) return worker::kExitNoConfig;
+  if (wire::recv_frame(worker::kControlFd, type, bytes, 0) != 1 || type != wire::Msg::config)
+    return worker::kExitNoConfig;
   wire::Config config;
   try {
     config = wire::decode_config(bytes.data(), bytes.size());

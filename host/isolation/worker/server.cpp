@@ -1,16 +1,17 @@
 // The server (pid 2): loads the plugin inside the sandbox and serves calls.
-#include "../src/futex.hpp"
-#include <rl/host/calls.hpp>
-#include "worker.hpp"
-
-#include <algorithm>
-#include <cstdio>
-#include <cstring>
 #include <dlfcn.h>
 #include <sched.h>
 #include <sys/mman.h>
 #include <sys/stat.h>
 #include <unistd.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <cstring>
+#include <rl/host/calls.hpp>
+
+#include "../src/futex.hpp"
+#include "worker.hpp"
 
 namespace rl::isolation::worker {
 
@@ -23,7 +24,8 @@ namespace {
 }
 
 void send_loaded(const wire::Loaded& l) {
-  if (!wire::send_frame(kControlFd, wire::Msg::loaded, wire::encode_loaded(l))) finish(kExitSendFailed);
+  if (!wire::send_frame(kControlFd, wire::Msg::loaded, wire::encode_loaded(l)))
+    finish(kExitSendFailed);
 }
 
 const char* or_empty(const char* s) { return s == nullptr ? "" : s; }
@@ -42,8 +44,8 @@ wire::Loaded load(const rl_plugin_factory_t*& factory) {
   }
   l.abi_version = entry->abi_version;
   if (entry->abi_version.major != RL_ABI_VERSION_MAJOR) {
-    l.message = "the library was built for plugin ABI " + std::to_string(entry->abi_version.major) + "." +
-                std::to_string(entry->abi_version.minor) + "; this host speaks ABI " +
+    l.message = "the library was built for plugin ABI " + std::to_string(entry->abi_version.major) +
+                "." + std::to_string(entry->abi_version.minor) + "; this host speaks ABI " +
                 std::to_string(RL_ABI_VERSION_MAJOR) + ".x";
     return l;
   }
@@ -75,7 +77,8 @@ wire::Loaded load(const rl_plugin_factory_t*& factory) {
       p.max = s.max;
       p.has_default = s.default_value != nullptr;
       p.default_value = or_empty(s.default_value);
-      for (const char* const* c = s.choices; c != nullptr && *c != nullptr; ++c) p.choices.emplace_back(*c);
+      for (const char* const* c = s.choices; c != nullptr && *c != nullptr; ++c)
+        p.choices.emplace_back(*c);
       p.doc = or_empty(s.doc);
       di.params.push_back(std::move(p));
     }
@@ -102,14 +105,16 @@ rl_status_t model_size(const rl_host_t*, uint64_t* states, uint64_t* actions, rl
   return RL_STATUS_OK;
 }
 
-rl_status_t model_outcomes(const rl_host_t*, uint64_t state, uint64_t action, rl_model_outcome_t* out,
-                           size_t capacity, size_t* count, rl_error_t* err) {
+rl_status_t model_outcomes(const rl_host_t*, uint64_t state, uint64_t action,
+                           rl_model_outcome_t* out, size_t capacity, size_t* count,
+                           rl_error_t* err) {
   const wire::EnvModel& m = *env_model;
   if (state >= m.states || action >= m.actions) {
     std::snprintf(err->message, sizeof err->message,
                   "state %llu or action %llu outside the model (%llu states, %llu actions)",
                   static_cast<unsigned long long>(state), static_cast<unsigned long long>(action),
-                  static_cast<unsigned long long>(m.states), static_cast<unsigned long long>(m.actions));
+                  static_cast<unsigned long long>(m.states),
+                  static_cast<unsigned long long>(m.actions));
     return RL_STATUS_INVALID_ARGUMENT;
   }
   const auto outcomes = m.at(state, action);
@@ -159,15 +164,17 @@ void serve_values(const rl_agent_t* agent, wire::ExtReply& reply, rl_error_t& er
   if (reply.status != RL_STATUS_OK) return;
   if (n > wire::kMaxValues) {
     reply.status = RL_STATUS_INVALID_ARGUMENT;
-    std::snprintf(err.message, sizeof err.message,
-                  "tabular values: the agent has %llu states; an isolated agent may report at most %u",
-                  static_cast<unsigned long long>(n), wire::kMaxValues);
+    std::snprintf(
+        err.message, sizeof err.message,
+        "tabular values: the agent has %llu states; an isolated agent may report at most %u",
+        static_cast<unsigned long long>(n), wire::kMaxValues);
     return;
   }
   reply.values.resize(n);
   reply.greedy.resize(n);
   reply.status = ext->values(agent, reply.values.data(), n, &err);
-  if (reply.status == RL_STATUS_OK) reply.status = ext->greedy_actions(agent, reply.greedy.data(), n, &err);
+  if (reply.status == RL_STATUS_OK)
+    reply.status = ext->greedy_actions(agent, reply.greedy.data(), n, &err);
   if (reply.status != RL_STATUS_OK) {
     reply.values.clear();
     reply.greedy.clear();
@@ -178,7 +185,8 @@ void serve_values(const rl_agent_t* agent, wire::ExtReply& reply, rl_error_t& er
 void serve_extension(const rl_agent_t* agent) {
   wire::Msg type{};
   std::vector<uint8_t> bytes;
-  if (wire::recv_frame(kControlFd, type, bytes, 0) != 1 || type != wire::Msg::ext_request) finish(kExitProtocol);
+  if (wire::recv_frame(kControlFd, type, bytes, 0) != 1 || type != wire::Msg::ext_request)
+    finish(kExitProtocol);
   wire::ExtReply reply;
   rl_error_t err{};
   try {
@@ -189,15 +197,14 @@ void serve_extension(const rl_agent_t* agent) {
       const auto* ext = rl::host::find_extension<rl_agent_metrics_t>(*agent);
       std::vector<rl_metric_t> metrics(16);
       size_t count = 0;
-      reply.status =
-          ext == nullptr
-              ? RL_STATUS_UNSUPPORTED
-              : rl::host::read_counted(
-                    metrics, count, err,
-                    [&](rl_metric_t* out, size_t capacity, size_t* n, rl_error_t* e) {
-                      return ext->metrics(agent, out, capacity, n, e);
-                    },
-                    [](size_t asked) { return asked <= wire::kMaxMetrics; });
+      reply.status = ext == nullptr
+                         ? RL_STATUS_UNSUPPORTED
+                         : rl::host::read_counted(
+                               metrics, count, err,
+                               [&](rl_metric_t* out, size_t capacity, size_t* n, rl_error_t* e) {
+                                 return ext->metrics(agent, out, capacity, n, e);
+                               },
+                               [](size_t asked) { return asked <= wire::kMaxMetrics; });
       if (reply.status == RL_STATUS_OK)
         for (size_t i = 0; i < count && i < metrics.size(); ++i)
           reply.metrics.emplace_back(metrics[i].name ? metrics[i].name : "", metrics[i].value);
@@ -220,7 +227,8 @@ void serve_extension(const rl_agent_t* agent) {
   }
   err.message[sizeof err.message - 1] = '\0';
   if (reply.status != RL_STATUS_OK) reply.message = err.message;
-  if (!wire::send_frame(kControlFd, wire::Msg::ext_reply, wire::encode_ext_reply(reply))) finish(kExitSendFailed);
+  if (!wire::send_frame(kControlFd, wire::Msg::ext_reply, wire::encode_ext_reply(reply)))
+    finish(kExitSendFailed);
 }
 
 // Sends the list of protections in force (and those missing) to the host.
@@ -263,9 +271,9 @@ void create_agent(wire::Config& config, const rl_plugin_factory_t* factory, Inst
     std::vector<uint8_t>().swap(config.env_model);  // its address space goes back to the agent
   }
   if (model_ok)
-    created.status = factory->create_agent(factory, config.agent_id.c_str(), &in.params.view,
-                                           &in.obs_space.view, &in.act_space.view, &host,
-                                           config.seed, &in.agent, &err);
+    created.status =
+        factory->create_agent(factory, config.agent_id.c_str(), &in.params.view, &in.obs_space.view,
+                              &in.act_space.view, &host, config.seed, &in.agent, &err);
   if (created.status == RL_STATUS_OK && in.agent == nullptr) {
     created.status = RL_STATUS_INTERNAL;
     std::snprintf(err.message, sizeof err.message, "create_agent returned OK and no agent");
@@ -334,7 +342,8 @@ uint32_t wait_for_call(wire::CallBlock* cb, uint32_t last) {
 rl_status_t call_agent(const Calls& c, const rl_agent_t* agent, wire::Op op, rl_error_t& err) {
   wire::CallBlock* cb = c.block;
   switch (op) {
-    case wire::Op::begin_episode: return agent->begin_episode(agent, cb->flag != 0, &err);
+    case wire::Op::begin_episode:
+      return agent->begin_episode(agent, cb->flag != 0, &err);
     case wire::Op::act:
       return agent->act(agent, c.obs, c.layout.obs, cb->flag != 0, c.action_out, c.layout.act,
                         &err);
@@ -349,9 +358,14 @@ rl_status_t call_agent(const Calls& c, const rl_agent_t* agent, wire::Op op, rl_
       t.truncated = cb->truncated != 0;
       return agent->observe(agent, &t, &err);
     }
-    case wire::Op::end_episode: return agent->end_episode(agent, cb->flag, &err);
-    case wire::Op::destroy: agent->destroy(agent); return RL_STATUS_OK;
-    case wire::Op::control: serve_extension(agent); return RL_STATUS_OK;
+    case wire::Op::end_episode:
+      return agent->end_episode(agent, cb->flag, &err);
+    case wire::Op::destroy:
+      agent->destroy(agent);
+      return RL_STATUS_OK;
+    case wire::Op::control:
+      serve_extension(agent);
+      return RL_STATUS_OK;
     default:
       std::snprintf(err.message, sizeof err.message, "unknown call %u", cb->op);
       return RL_STATUS_INTERNAL;

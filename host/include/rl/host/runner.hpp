@@ -1,14 +1,13 @@
 // rl/host/runner.hpp — runs a scenario: train, evaluate, collect results.
 #pragma once
 
-#include <rl/host/episodes.hpp>
-#include <rl/host/registry.hpp>
-#include <rl/host/scenario.hpp>
-
 #include <cstdint>
 #include <functional>
 #include <memory>
 #include <optional>
+#include <rl/host/episodes.hpp>
+#include <rl/host/registry.hpp>
+#include <rl/host/scenario.hpp>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -30,12 +29,12 @@ struct RunResult {
   std::string env_id, agent_id, env_file, agent_file;
   std::vector<std::pair<std::string, std::string>> env_params, agent_params;  // name, JSON text
   std::string observation_space, action_space;
-  std::vector<std::string> metric_names;        // the environment's episode metrics
-  std::vector<EpisodeRecord> episodes;          // training first, then evaluation
+  std::vector<std::string> metric_names;  // the environment's episode metrics
+  std::vector<EpisodeRecord> episodes;    // training first, then evaluation
   PhaseSummary train, eval;
-  double train_last_mean_return = 0.0;          // last 10% of training episodes
+  double train_last_mean_return = 0.0;                        // last 10% of training episodes
   std::vector<std::pair<std::string, double>> agent_metrics;  // at the end of training
-  std::optional<std::vector<double>> values;    // tabular agents
+  std::optional<std::vector<double>> values;                  // tabular agents
   std::optional<std::vector<int64_t>> policy;
   std::vector<std::pair<std::string, std::string>> renders;  // file name, PNG bytes
 };

@@ -12,8 +12,8 @@
 namespace rl::host {
 
 struct PluginChoice {
-  std::string plugin;  // id, or path to a .so
-  std::string id;      // plugin id inside the file, when `plugin` is a path
+  std::string plugin;                   // id, or path to a .so
+  std::string id;                       // plugin id inside the file, when `plugin` is a path
   const toml::table* params = nullptr;  // [x.params], or nullptr
   std::string section;                  // "env" or "agent"
 };
@@ -25,7 +25,7 @@ struct Expectation {
   // min_seeds of them to pass (default: all), or else check the mean.
   bool per_seed = false;
   std::optional<int64_t> min_seeds;
-  std::string where;   // file:line:column of the entry
+  std::string where;  // file:line:column of the entry
 };
 
 struct Scenario {
@@ -33,11 +33,11 @@ struct Scenario {
   std::string dir;   // folder of the file (relative plugin paths)
   std::string name, description;
   PluginChoice env, agent;
-  int64_t train_episodes = 0;          // used when train_steps < 0
-  int64_t train_steps = -1;            // a step budget instead of episodes
-  int64_t train_max_steps = 1000;      // per episode
+  int64_t train_episodes = 0;      // used when train_steps < 0
+  int64_t train_steps = -1;        // a step budget instead of episodes
+  int64_t train_max_steps = 1000;  // per episode
   uint64_t seed = 0;
-  std::vector<uint64_t> seeds;         // train.seeds: one run per seed
+  std::vector<uint64_t> seeds;  // train.seeds: one run per seed
   int64_t eval_episodes = 0;
   int64_t eval_max_steps = 1000;
   std::vector<Expectation> expect;

@@ -65,8 +65,7 @@ rl_status_t read_counted(std::vector<T>& buffer, size_t& count, rl_error_t& err,
                          Retry&& retry = {}) {
   T spare{};
   count = 0;
-  rl_status_t status =
-      call(buffer.empty() ? &spare : buffer.data(), buffer.size(), &count, &err);
+  rl_status_t status = call(buffer.empty() ? &spare : buffer.data(), buffer.size(), &count, &err);
   if (status != RL_STATUS_BUFFER_TOO_SMALL || !retry(count)) return status;
   buffer.resize(count);
   count = 0;

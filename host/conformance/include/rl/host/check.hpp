@@ -68,7 +68,7 @@ struct Options {
 
 // The spaces of a real environment instance, as an agent is checked with.
 struct EnvSpaces {
-  std::string label;              // "env:gridworld"
+  std::string label;  // "env:gridworld"
   rl_space_t observation{}, action{};
   const rl_env_t* env = nullptr;  // alive while the agents are checked
 };

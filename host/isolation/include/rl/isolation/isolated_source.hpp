@@ -16,14 +16,14 @@ class IsolatedAgents : public host::AgentSource {
  public:
   // `search_path`: folders where an agent given by id is looked for (each
   // library there is inspected in a worker, never loaded here).
-  IsolatedAgents(std::vector<std::string> search_path, Limits limits,
-                 std::string worker_path = "");
+  IsolatedAgents(std::vector<std::string> search_path, Limits limits, std::string worker_path = "");
 
   const rl_plugin_descriptor_t& resolve(const std::string& plugin, const std::string& id,
                                         const std::string& base_dir) override;
   std::string file() const override { return file_; }
-  host::AgentHandle create(const host::ParamSet& params, const rl_space_t& obs, const rl_space_t& act,
-                     const host::HostServices& host, uint64_t seed) override;
+  host::AgentHandle create(const host::ParamSet& params, const rl_space_t& obs,
+                           const rl_space_t& act, const host::HostServices& host,
+                           uint64_t seed) override;
 
   const Limits& limits() const { return limits_; }
   // The outcome of the last inspection (after resolve) or of the last agent
