@@ -2,11 +2,13 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <rl/host/calls.hpp>
 #include <rl/host/checkpoint.hpp>
 #include <rl/host/errors.hpp>
-#include <rl/host/instances.hpp>
 #include <rl/host/results.hpp>
-#include <rl/host/streams.hpp>
+#include <rl/host/status.hpp>
+
+#include "streams.hpp"
 
 namespace fs = std::filesystem;
 
@@ -152,31 +154,26 @@ std::optional<TrainCheckpoint> read_checkpoint(const std::string& run_dir) {
   return c;
 }
 
-const rl_agent_state_t* agent_state_ext(const rl_agent_t* agent) {
-  if (agent->get_extension == nullptr) return nullptr;
-  return static_cast<const rl_agent_state_t*>(agent->get_extension(agent, RL_EXT_AGENT_STATE));
-}
-
 std::string save_agent_state(const rl_agent_t* agent, const std::string& who) {
-  const rl_agent_state_t* ext = agent_state_ext(agent);
+  const auto* ext = find_extension<rl_agent_state_t>(*agent);
   if (ext == nullptr)
     throw UsageError(who + " cannot be checkpointed: it has no state extension (" RL_EXT_AGENT_STATE
                            ")");
   std::string bytes;
   StringOut out(bytes);
   rl_error_t err{};
-  check_status(ext->save(agent, &out.c, &err), err, who, "save state");
+  require_ok(ext->save(agent, &out.c, &err), err, who, "save state");
   return bytes;
 }
 
 void load_agent_state(const rl_agent_t* agent, const std::string& bytes, const std::string& who) {
-  const rl_agent_state_t* ext = agent_state_ext(agent);
+  const auto* ext = find_extension<rl_agent_state_t>(*agent);
   if (ext == nullptr)
     throw UsageError(who + " cannot be resumed: it has no state extension (" RL_EXT_AGENT_STATE
                            ")");
   StringIn in(bytes);
   rl_error_t err{};
-  check_status(ext->load(agent, &in.c, &err), err, who, "load state");
+  require_ok(ext->load(agent, &in.c, &err), err, who, "load state");
 }
 
 void write_invocation(const std::string& dir, const RunInvocation& inv) {

@@ -1,15 +1,17 @@
 // The server (pid 2): loads the plugin inside the sandbox and serves calls.
-#include "../src/futex.hpp"
-#include "worker.hpp"
-
-#include <algorithm>
-#include <cstdio>
-#include <cstring>
 #include <dlfcn.h>
 #include <sched.h>
 #include <sys/mman.h>
 #include <sys/stat.h>
 #include <unistd.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <cstring>
+#include <rl/host/calls.hpp>
+
+#include "../src/futex.hpp"
+#include "worker.hpp"
 
 namespace rl::isolation::worker {
 
@@ -22,7 +24,8 @@ namespace {
 }
 
 void send_loaded(const wire::Loaded& l) {
-  if (!wire::send_frame(kControlFd, wire::Msg::loaded, wire::encode_loaded(l))) finish(96);
+  if (!wire::send_frame(kControlFd, wire::Msg::loaded, wire::encode_loaded(l)))
+    finish(kExitSendFailed);
 }
 
 const char* or_empty(const char* s) { return s == nullptr ? "" : s; }
@@ -41,8 +44,8 @@ wire::Loaded load(const rl_plugin_factory_t*& factory) {
   }
   l.abi_version = entry->abi_version;
   if (entry->abi_version.major != RL_ABI_VERSION_MAJOR) {
-    l.message = "the library was built for plugin ABI " + std::to_string(entry->abi_version.major) + "." +
-                std::to_string(entry->abi_version.minor) + "; this host speaks ABI " +
+    l.message = "the library was built for plugin ABI " + std::to_string(entry->abi_version.major) +
+                "." + std::to_string(entry->abi_version.minor) + "; this host speaks ABI " +
                 std::to_string(RL_ABI_VERSION_MAJOR) + ".x";
     return l;
   }
@@ -74,7 +77,8 @@ wire::Loaded load(const rl_plugin_factory_t*& factory) {
       p.max = s.max;
       p.has_default = s.default_value != nullptr;
       p.default_value = or_empty(s.default_value);
-      for (const char* const* c = s.choices; c != nullptr && *c != nullptr; ++c) p.choices.emplace_back(*c);
+      for (const char* const* c = s.choices; c != nullptr && *c != nullptr; ++c)
+        p.choices.emplace_back(*c);
       p.doc = or_empty(s.doc);
       di.params.push_back(std::move(p));
     }
@@ -101,14 +105,16 @@ rl_status_t model_size(const rl_host_t*, uint64_t* states, uint64_t* actions, rl
   return RL_STATUS_OK;
 }
 
-rl_status_t model_outcomes(const rl_host_t*, uint64_t state, uint64_t action, rl_model_outcome_t* out,
-                           size_t capacity, size_t* count, rl_error_t* err) {
+rl_status_t model_outcomes(const rl_host_t*, uint64_t state, uint64_t action,
+                           rl_model_outcome_t* out, size_t capacity, size_t* count,
+                           rl_error_t* err) {
   const wire::EnvModel& m = *env_model;
   if (state >= m.states || action >= m.actions) {
     std::snprintf(err->message, sizeof err->message,
                   "state %llu or action %llu outside the model (%llu states, %llu actions)",
                   static_cast<unsigned long long>(state), static_cast<unsigned long long>(action),
-                  static_cast<unsigned long long>(m.states), static_cast<unsigned long long>(m.actions));
+                  static_cast<unsigned long long>(m.states),
+                  static_cast<unsigned long long>(m.actions));
     return RL_STATUS_INVALID_ARGUMENT;
   }
   const auto outcomes = m.at(state, action);
@@ -148,8 +154,7 @@ int64_t read_string(const rl_istream_t* s, void* buffer, uint64_t size) {
 // The tabular value function, whole: the host answers the extension's three
 // calls from it (and checks it).
 void serve_values(const rl_agent_t* agent, wire::ExtReply& reply, rl_error_t& err) {
-  const auto* ext =
-      static_cast<const rl_agent_tabular_values_t*>(agent->get_extension(agent, RL_EXT_AGENT_TABULAR_VALUES));
+  const auto* ext = rl::host::find_extension<rl_agent_tabular_values_t>(*agent);
   if (ext == nullptr) {
     reply.status = RL_STATUS_UNSUPPORTED;
     return;
@@ -159,15 +164,17 @@ void serve_values(const rl_agent_t* agent, wire::ExtReply& reply, rl_error_t& er
   if (reply.status != RL_STATUS_OK) return;
   if (n > wire::kMaxValues) {
     reply.status = RL_STATUS_INVALID_ARGUMENT;
-    std::snprintf(err.message, sizeof err.message,
-                  "tabular values: the agent has %llu states; an isolated agent may report at most %u",
-                  static_cast<unsigned long long>(n), wire::kMaxValues);
+    std::snprintf(
+        err.message, sizeof err.message,
+        "tabular values: the agent has %llu states; an isolated agent may report at most %u",
+        static_cast<unsigned long long>(n), wire::kMaxValues);
     return;
   }
   reply.values.resize(n);
   reply.greedy.resize(n);
   reply.status = ext->values(agent, reply.values.data(), n, &err);
-  if (reply.status == RL_STATUS_OK) reply.status = ext->greedy_actions(agent, reply.greedy.data(), n, &err);
+  if (reply.status == RL_STATUS_OK)
+    reply.status = ext->greedy_actions(agent, reply.greedy.data(), n, &err);
   if (reply.status != RL_STATUS_OK) {
     reply.values.clear();
     reply.greedy.clear();
@@ -178,7 +185,8 @@ void serve_values(const rl_agent_t* agent, wire::ExtReply& reply, rl_error_t& er
 void serve_extension(const rl_agent_t* agent) {
   wire::Msg type{};
   std::vector<uint8_t> bytes;
-  if (wire::recv_frame(kControlFd, type, bytes, 0) != 1 || type != wire::Msg::ext_request) finish(98);
+  if (wire::recv_frame(kControlFd, type, bytes, 0) != 1 || type != wire::Msg::ext_request)
+    finish(kExitProtocol);
   wire::ExtReply reply;
   rl_error_t err{};
   try {
@@ -186,19 +194,22 @@ void serve_extension(const rl_agent_t* agent) {
     if (req.kind == wire::Ext::values) {
       serve_values(agent, reply, err);
     } else if (req.kind == wire::Ext::metrics) {
-      const auto* ext = static_cast<const rl_agent_metrics_t*>(agent->get_extension(agent, RL_EXT_AGENT_METRICS));
+      const auto* ext = rl::host::find_extension<rl_agent_metrics_t>(*agent);
       std::vector<rl_metric_t> metrics(16);
       size_t count = 0;
-      reply.status = ext ? ext->metrics(agent, metrics.data(), metrics.size(), &count, &err) : RL_STATUS_UNSUPPORTED;
-      if (reply.status == RL_STATUS_BUFFER_TOO_SMALL && count <= wire::kMaxMetrics) {
-        metrics.resize(count);
-        reply.status = ext->metrics(agent, metrics.data(), metrics.size(), &count, &err);
-      }
+      reply.status = ext == nullptr
+                         ? RL_STATUS_UNSUPPORTED
+                         : rl::host::read_counted(
+                               metrics, count, err,
+                               [&](rl_metric_t* out, size_t capacity, size_t* n, rl_error_t* e) {
+                                 return ext->metrics(agent, out, capacity, n, e);
+                               },
+                               [](size_t asked) { return asked <= wire::kMaxMetrics; });
       if (reply.status == RL_STATUS_OK)
         for (size_t i = 0; i < count && i < metrics.size(); ++i)
           reply.metrics.emplace_back(metrics[i].name ? metrics[i].name : "", metrics[i].value);
     } else {
-      const auto* ext = static_cast<const rl_agent_state_t*>(agent->get_extension(agent, RL_EXT_AGENT_STATE));
+      const auto* ext = rl::host::find_extension<rl_agent_state_t>(*agent);
       if (ext == nullptr) {
         reply.status = RL_STATUS_UNSUPPORTED;
       } else if (req.kind == wire::Ext::save) {
@@ -216,32 +227,34 @@ void serve_extension(const rl_agent_t* agent) {
   }
   err.message[sizeof err.message - 1] = '\0';
   if (reply.status != RL_STATUS_OK) reply.message = err.message;
-  if (!wire::send_frame(kControlFd, wire::Msg::ext_reply, wire::encode_ext_reply(reply))) finish(96);
+  if (!wire::send_frame(kControlFd, wire::Msg::ext_reply, wire::encode_ext_reply(reply)))
+    finish(kExitSendFailed);
 }
 
-}  // namespace
-
-void run_server(wire::Config& config, sandbox::Report& report, int init_pid) {
-  sandbox::set_limits(config.limits, report);
-  sandbox::install_seccomp(report, init_pid);
+// Sends the list of protections in force (and those missing) to the host.
+void send_protections(const sandbox::Report& report) {
   std::vector<std::string> lines = report.in_force;
   for (const auto& m : report.missing) lines.push_back("not in force: " + m);
-  if (!wire::send_frame(kControlFd, wire::Msg::protections, wire::encode_protections(lines))) finish(96);
+  if (!wire::send_frame(kControlFd, wire::Msg::protections, wire::encode_protections(lines)))
+    finish(kExitSendFailed);
+}
 
-  // From here on, the plugin's code runs in this process.
-  const rl_plugin_factory_t* factory = nullptr;
-  const wire::Loaded loaded = load(factory);
-  send_loaded(loaded);
-  if (!loaded.ok || config.mode == wire::Mode::inspect) finish(0);
-
+// The agent and what it was created with, which must outlive it.
+struct Instance {
   wire::ParamsStorage params;
   wire::SpaceStorage obs_space, act_space;
-  wire::decode_params(config.params, params);
-  wire::decode_space(config.observation_space, obs_space);
-  wire::decode_space(config.action_space, act_space);
-  static const rl_host_t host = {RL_ABI_VERSION_INIT, "rlhost", "isolated", nullptr, &host_extension,
-                                 &host_log};
   rl_agent_t* agent = nullptr;
+};
+
+// Creates the agent as the configuration says, with the environment's model
+// when the host sent one, and tells the host how it went: the status and
+// which extensions the agent offers. Ends the worker when creation failed.
+void create_agent(wire::Config& config, const rl_plugin_factory_t* factory, Instance& in) {
+  wire::decode_params(config.params, in.params);
+  wire::decode_space(config.observation_space, in.obs_space);
+  wire::decode_space(config.action_space, in.act_space);
+  static const rl_host_t host = {RL_ABI_VERSION_INIT, "rlhost", "isolated", nullptr,
+                                 &host_extension,     &host_log};
   rl_error_t err{};
   wire::Created created;
   static wire::EnvModel model;
@@ -252,15 +265,16 @@ void run_server(wire::Config& config, sandbox::Report& report, int init_pid) {
       env_model = &model;
     } catch (const std::exception& e) {
       model_ok = false;
-      std::snprintf(err.message, sizeof err.message, "the worker could not take the environment's model: %s",
-                    e.what());
+      std::snprintf(err.message, sizeof err.message,
+                    "the worker could not take the environment's model: %s", e.what());
     }
     std::vector<uint8_t>().swap(config.env_model);  // its address space goes back to the agent
   }
   if (model_ok)
-    created.status = factory->create_agent(factory, config.agent_id.c_str(), &params.view, &obs_space.view,
-                                           &act_space.view, &host, config.seed, &agent, &err);
-  if (created.status == RL_STATUS_OK && agent == nullptr) {
+    created.status =
+        factory->create_agent(factory, config.agent_id.c_str(), &in.params.view, &in.obs_space.view,
+                              &in.act_space.view, &host, config.seed, &in.agent, &err);
+  if (created.status == RL_STATUS_OK && in.agent == nullptr) {
     created.status = RL_STATUS_INTERNAL;
     std::snprintf(err.message, sizeof err.message, "create_agent returned OK and no agent");
   }
@@ -268,81 +282,129 @@ void run_server(wire::Config& config, sandbox::Report& report, int init_pid) {
   created.message = err.message;
   created.asked_for_model = asked_for_model;
   if (created.status == RL_STATUS_OK) {
-    if (agent->get_extension(agent, RL_EXT_AGENT_STATE) != nullptr) created.extensions |= wire::kHasState;
-    if (agent->get_extension(agent, RL_EXT_AGENT_METRICS) != nullptr) created.extensions |= wire::kHasMetrics;
-    if (agent->get_extension(agent, RL_EXT_AGENT_TABULAR_VALUES) != nullptr) created.extensions |= wire::kHasValues;
+    const rl_agent_t& a = *in.agent;
+    if (rl::host::find_extension<rl_agent_state_t>(a)) created.extensions |= wire::kHasState;
+    if (rl::host::find_extension<rl_agent_metrics_t>(a)) created.extensions |= wire::kHasMetrics;
+    if (rl::host::find_extension<rl_agent_tabular_values_t>(a))
+      created.extensions |= wire::kHasValues;
   }
-  if (!wire::send_frame(kControlFd, wire::Msg::created, wire::encode_created(created))) finish(96);
-  if (created.status != RL_STATUS_OK) finish(0);
+  if (!wire::send_frame(kControlFd, wire::Msg::created, wire::encode_created(created)))
+    finish(kExitSendFailed);
+  if (created.status != RL_STATUS_OK) finish(kExitClean);
+}
 
+// The shared memory of the per-step calls: the call block, then the
+// observation, the action in (observe) and the action out (act).
+struct Calls {
+  wire::CallBlock* block;
+  wire::ShmLayout layout;
+  double *obs, *action_in, *action_out;
+};
+
+Calls map_calls(const wire::Config& config, const Instance& in) {
   void* shm = ::mmap(nullptr, config.shm_size, PROT_READ | PROT_WRITE, MAP_SHARED, kShmFd, 0);
-  if (shm == MAP_FAILED) finish(97);
-  auto* cb = static_cast<wire::CallBlock*>(shm);
-  wire::ShmLayout layout{obs_space.view.size, act_space.view.size};
+  if (shm == MAP_FAILED) finish(kExitMapFailed);
+  const wire::ShmLayout layout{in.obs_space.view.size, in.act_space.view.size};
   auto* base = static_cast<uint8_t*>(shm);
-  auto* obs = reinterpret_cast<double*>(base + layout.observation_offset());
-  auto* action_in = reinterpret_cast<double*>(base + layout.action_in_offset());
-  auto* action_out = reinterpret_cast<double*>(base + layout.action_out_offset());
+  return {static_cast<wire::CallBlock*>(shm), layout,
+          reinterpret_cast<double*>(base + layout.observation_offset()),
+          reinterpret_cast<double*>(base + layout.action_in_offset()),
+          reinterpret_cast<double*>(base + layout.action_out_offset())};
+}
 
-  // Calls are numbered from 1; the host may post the first one before we get here.
-  uint32_t last = 0;
-  for (;;) {
-    // Spin briefly (the next call usually comes within microseconds), then sleep.
-    uint32_t seq = last;
-    const int64_t t_spin = monotonic_ns();
-    for (unsigned i = 0;; ++i) {
+// Waits for the call after `last`: spins briefly (the next call usually
+// comes within microseconds), then yields, then sleeps on the futex.
+uint32_t wait_for_call(wire::CallBlock* cb, uint32_t last) {
+  uint32_t seq = last;
+  const int64_t t_spin = monotonic_ns();
+  for (unsigned i = 0;; ++i) {
+    seq = cb->request.load(std::memory_order_acquire);
+    if (seq != last) break;
+    if ((i & 63) != 63) {
+      cpu_relax();
+      continue;
+    }
+    const int64_t spent = monotonic_ns() - t_spin;
+    if (spent > 20000) ::sched_yield();
+    if (spent > 200000) {
+      cb->worker_sleeping.store(1, std::memory_order_seq_cst);
+      seq = cb->request.load(std::memory_order_seq_cst);
+      if (seq == last) futex_wait(&cb->request, last, -1);
+      cb->worker_sleeping.store(0, std::memory_order_relaxed);
       seq = cb->request.load(std::memory_order_acquire);
       if (seq != last) break;
-      if ((i & 63) != 63) {
-        cpu_relax();
-        continue;
-      }
-      const int64_t spent = monotonic_ns() - t_spin;
-      if (spent > 20000) ::sched_yield();
-      if (spent > 200000) {
-        cb->worker_sleeping.store(1, std::memory_order_seq_cst);
-        seq = cb->request.load(std::memory_order_seq_cst);
-        if (seq == last) futex_wait(&cb->request, last, -1);
-        cb->worker_sleeping.store(0, std::memory_order_relaxed);
-        seq = cb->request.load(std::memory_order_acquire);
-        if (seq != last) break;
-      }
     }
+  }
+  return seq;
+}
+
+// Makes the call in the call block on the agent; returns its status.
+rl_status_t call_agent(const Calls& c, const rl_agent_t* agent, wire::Op op, rl_error_t& err) {
+  wire::CallBlock* cb = c.block;
+  switch (op) {
+    case wire::Op::begin_episode:
+      return agent->begin_episode(agent, cb->flag != 0, &err);
+    case wire::Op::act:
+      return agent->act(agent, c.obs, c.layout.obs, cb->flag != 0, c.action_out, c.layout.act,
+                        &err);
+    case wire::Op::observe: {
+      rl_transition_t t{};
+      t.action = c.action_in;
+      t.action_length = c.layout.act;
+      t.reward = cb->reward;
+      t.next_observation = c.obs;
+      t.observation_length = c.layout.obs;
+      t.terminated = cb->terminated != 0;
+      t.truncated = cb->truncated != 0;
+      return agent->observe(agent, &t, &err);
+    }
+    case wire::Op::end_episode:
+      return agent->end_episode(agent, cb->flag, &err);
+    case wire::Op::destroy:
+      agent->destroy(agent);
+      return RL_STATUS_OK;
+    case wire::Op::control:
+      serve_extension(agent);
+      return RL_STATUS_OK;
+    default:
+      std::snprintf(err.message, sizeof err.message, "unknown call %u", cb->op);
+      return RL_STATUS_INTERNAL;
+  }
+}
+
+}  // namespace
+
+void run_server(wire::Config& config, sandbox::Report& report, int init_pid) {
+  sandbox::set_limits(config.limits, report);
+  sandbox::install_seccomp(report, init_pid);
+  send_protections(report);
+
+  // From here on, the plugin's code runs in this process.
+  const rl_plugin_factory_t* factory = nullptr;
+  const wire::Loaded loaded = load(factory);
+  send_loaded(loaded);
+  if (!loaded.ok || config.mode == wire::Mode::inspect) finish(kExitClean);
+
+  Instance in;
+  create_agent(config, factory, in);
+  const Calls calls = map_calls(config, in);
+  wire::CallBlock* cb = calls.block;
+  // Calls are numbered from 1; the host may post the first one before we get here.
+  rl_error_t err{};
+  for (uint32_t last = 0;;) {
+    const uint32_t seq = wait_for_call(cb, last);
     last = seq;
     err.message[0] = '\0';
-    rl_status_t status = RL_STATUS_OK;
     const auto op = static_cast<wire::Op>(cb->op);
-    switch (op) {
-      case wire::Op::begin_episode: status = agent->begin_episode(agent, cb->flag != 0, &err); break;
-      case wire::Op::act:
-        status = agent->act(agent, obs, layout.obs, cb->flag != 0, action_out, layout.act, &err);
-        break;
-      case wire::Op::observe: {
-        rl_transition_t t{};
-        t.action = action_in;
-        t.action_length = layout.act;
-        t.reward = cb->reward;
-        t.next_observation = obs;
-        t.observation_length = layout.obs;
-        t.terminated = cb->terminated != 0;
-        t.truncated = cb->truncated != 0;
-        status = agent->observe(agent, &t, &err);
-        break;
-      }
-      case wire::Op::end_episode: status = agent->end_episode(agent, cb->flag, &err); break;
-      case wire::Op::destroy: agent->destroy(agent); break;
-      case wire::Op::control: serve_extension(agent); break;
-      default:
-        status = RL_STATUS_INTERNAL;
-        std::snprintf(err.message, sizeof err.message, "unknown call %u", cb->op);
-    }
+    const rl_status_t status = call_agent(calls, in.agent, op, err);
     err.message[sizeof err.message - 1] = '\0';
     cb->reply.status = status;
-    if (status != RL_STATUS_OK) std::memcpy(cb->reply.message, err.message, std::strlen(err.message) + 1);
+    if (status != RL_STATUS_OK)
+      std::memcpy(cb->reply.message, err.message, std::strlen(err.message) + 1);
     cb->reply.call = seq;
     cb->response.store(seq, std::memory_order_seq_cst);
     if (cb->host_sleeping.load(std::memory_order_seq_cst)) futex_wake(&cb->response);
-    if (op == wire::Op::destroy) finish(0);
+    if (op == wire::Op::destroy) finish(kExitClean);
   }
 }
 
