@@ -30,7 +30,7 @@ target_compile_definitions(rl_host PRIVATE RL_PLUGIN_DIR_FROM_BIN="../${RL_INSTA
 target_link_libraries(rl_host PUBLIC rl::plugin_api rl::host_calls tomlplusplus::tomlplusplus
                       PRIVATE nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
 
-# The private helpers of this folder (suggest.hpp, streams.hpp), for the
+# The private helpers of this folder (suggest.hpp, progress.hpp), for the
 # host's other libraries and the host's unit tests; not an API.
 add_library(rl_host_internal INTERFACE)
 add_library(rl::host_internal ALIAS rl_host_internal)

@@ -8,7 +8,7 @@
 #include <rl/host/results.hpp>
 #include <rl/host/status.hpp>
 
-#include "streams.hpp"
+#include <rl/sdk/streams.hpp>
 
 namespace fs = std::filesystem;
 
@@ -160,9 +160,9 @@ std::string save_agent_state(const rl_agent_t* agent, const std::string& who) {
     throw UsageError(who + " cannot be checkpointed: it has no state extension (" RL_EXT_AGENT_STATE
                            ")");
   std::string bytes;
-  StringOut out(bytes);
+  rl::sdk::StringSink out(bytes);
   rl_error_t err{};
-  require_ok(ext->save(agent, &out.c, &err), err, who, "save state");
+  require_ok(ext->save(agent, out.stream(), &err), err, who, "save state");
   return bytes;
 }
 
@@ -171,9 +171,9 @@ void load_agent_state(const rl_agent_t* agent, const std::string& bytes, const s
   if (ext == nullptr)
     throw UsageError(who + " cannot be resumed: it has no state extension (" RL_EXT_AGENT_STATE
                            ")");
-  StringIn in(bytes);
+  rl::sdk::StringSource in(bytes);
   rl_error_t err{};
-  require_ok(ext->load(agent, &in.c, &err), err, who, "load state");
+  require_ok(ext->load(agent, in.stream(), &err), err, who, "load state");
 }
 
 void write_invocation(const std::string& dir, const RunInvocation& inv) {

@@ -99,7 +99,7 @@ class EpisodeRunner::DoubleCalls {
                               t_.action_length, &err),
                err, e_.agent_name_, "act");
   }
-  bool action_in_space() const { return space_contains(e_.act_space_, action_); }
+  bool action_in_space() const { return rl_space_contains(&e_.act_space_, action_); }
   std::string action_text() const { return value_text(e_.act_space_, action_); }
   void step(rl_step_result_t& r, rl_error_t& err) {
     require_ok(
@@ -177,7 +177,7 @@ EpisodeRecord EpisodeRunner::run(bool training, int64_t index, int64_t max_steps
 
 // The reset's observation as a state, for the discrete calls.
 uint64_t EpisodeRunner::first_state() const {
-  if (!space_contains(obs_space_, obs_.data()))
+  if (!rl_space_contains(&obs_space_, obs_.data()))
     invalid_state(value_text(obs_space_, obs_.data()), "reset");
   return static_cast<uint64_t>(obs_[0]);
 }

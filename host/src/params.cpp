@@ -2,6 +2,7 @@
 #include <cstring>
 #include <rl/host/errors.hpp>
 #include <rl/host/params.hpp>
+#include <rl/sdk/format.hpp>
 #include <sstream>
 
 #include "suggest.hpp"
@@ -19,12 +20,6 @@ std::string node_text(const toml::node& node) {
 std::string node_json(const toml::node& node) {
   std::ostringstream out;
   node.visit([&](const auto& n) { out << toml::json_formatter(n, toml::format_flags::none); });
-  return out.str();
-}
-
-std::string number_text(double x) {
-  std::ostringstream out;
-  out << x;
   return out.str();
 }
 
@@ -56,14 +51,14 @@ std::string check_number_list(const rl_param_spec_t& spec, const toml::array& a,
         auto v = as_number(x, integer_only);
         if (!v) return std::string("must hold only ") + what;
         if (!in_bounds(spec, *v))
-          return "has element " + number_text(*v) + " outside " + allowed_text(spec);
+          return "has element " + rl::sdk::format_number(*v) + " outside " + allowed_text(spec);
       }
     } else {
       if (!first && row_length != 0) return std::string("mixes numbers and rows");
       auto v = as_number(e, integer_only);
       if (!v) return std::string("must hold only ") + what;
       if (!in_bounds(spec, *v))
-        return "has element " + number_text(*v) + " outside " + allowed_text(spec);
+        return "has element " + rl::sdk::format_number(*v) + " outside " + allowed_text(spec);
     }
     first = false;
   }
@@ -101,9 +96,9 @@ std::string allowed_text(const rl_param_spec_t& spec) {
   }
   const bool lo = spec.flags & RL_PARAM_HAS_MIN, hi = spec.flags & RL_PARAM_HAS_MAX;
   if (!lo && !hi) return "any";
-  if (lo && hi) return "[" + number_text(spec.min) + ", " + number_text(spec.max) + "]";
-  if (lo) return ">= " + number_text(spec.min);
-  return "<= " + number_text(spec.max);
+  if (lo && hi) return "[" + rl::sdk::format_number(spec.min) + ", " + rl::sdk::format_number(spec.max) + "]";
+  if (lo) return ">= " + rl::sdk::format_number(spec.min);
+  return "<= " + rl::sdk::format_number(spec.max);
 }
 
 std::string location(const toml::node& node, const std::string& file) {

@@ -10,7 +10,7 @@
 #include <rl/host/status.hpp>
 
 #include "progress.hpp"
-#include "streams.hpp"
+#include <rl/sdk/streams.hpp>
 #include "suggest.hpp"
 
 namespace rl::host {
@@ -93,9 +93,9 @@ std::string render_png(const rl_env_t* env, const std::string& name) {
   const auto* ext = find_extension<rl_env_render_png_t>(*env);
   if (ext == nullptr) return "";
   std::string bytes;
-  StringOut out(bytes);
+  rl::sdk::StringSink out(bytes);
   rl_error_t err{};
-  require_ok(ext->render(env, &out.c, &err), err, name, "render_png");
+  require_ok(ext->render(env, out.stream(), &err), err, name, "render_png");
   return bytes;
 }
 

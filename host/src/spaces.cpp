@@ -49,10 +49,4 @@ std::string describe_space(const rl_space_t& s) {
   return out.str();
 }
 
-bool box_contains(const rl_space_t& s, const double* v) {
-  for (uint64_t i = 0; i < s.size; ++i)
-    if (!std::isfinite(v[i]) || v[i] < s.low[i] || v[i] > s.high[i]) return false;
-  return true;
-}
-
 }  // namespace rl::host

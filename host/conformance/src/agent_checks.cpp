@@ -238,15 +238,15 @@ class AgentCheck {
       return;
     }
     std::string x, y;
-    StringOut ox(x), oy(y);
-    StringIn ix(x);
+    rl::sdk::StringSink ox(x), oy(y);
+    rl::sdk::StringSource ix(x);
     rl_error_t err{};
     const char* what = "save after training";
-    rl_status_t st = ext->save(a, &ox.c, &err);
+    rl_status_t st = ext->save(a, ox.stream(), &err);
     if (st == RL_STATUS_OK)
-      st = ext->load(copy.agent.get(), &ix.c, &err), what = "load into a new instance";
+      st = ext->load(copy.agent.get(), ix.stream(), &err), what = "load into a new instance";
     if (st == RL_STATUS_OK)
-      st = ext->save(copy.agent.get(), &oy.c, &err), what = "save of the loaded instance";
+      st = ext->save(copy.agent.get(), oy.stream(), &err), what = "save of the loaded instance";
     if (st != RL_STATUS_OK) {
       report_.fail(scope_, p + "state_round_trip",
                    std::string(what) + " returned " + status_text(st) + ": " + message(err));

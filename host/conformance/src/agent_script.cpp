@@ -33,7 +33,7 @@ class Script {
     }
     if (!call(st, err, std::string("act (") + where + ", explore " + (explore ? "1" : "0") + ")"))
       return false;
-    if (run.outside.empty() && !space_contains(act_, a.data()))
+    if (run.outside.empty() && !rl_space_contains(&act_, a.data()))
       run.outside = std::string(where) + ": action " + values_text(a) + " for observation " +
                     values_text(o) + " (explore " + (explore ? "1" : "0") + ") lies outside " +
                     describe_space(act_);

@@ -92,7 +92,7 @@ class EnvCoreCheck : EnvContext {
     for (size_t i = 0; i < ra.events().size(); ++i) {
       const EnvEvent& e = ra.events()[i];
       episodes += e.is_reset;
-      if (bad_obs.empty() && !space_contains(obs_, e.observation.data()))
+      if (bad_obs.empty() && !rl_space_contains(&obs_, e.observation.data()))
         bad_obs = (e.is_reset ? "reset" : "step") + std::string(" (call ") + std::to_string(i + 1) +
                   ") gave " + values_text(e.observation) + ", outside " + describe_space(obs_);
       if (bad_reward.empty() && !std::isfinite(e.reward))

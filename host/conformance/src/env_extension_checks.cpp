@@ -51,14 +51,14 @@ class EnvExtensionCheck : EnvContext {
       return;
     }
     std::string x, y;
-    StringOut ox(x), oy(y);
-    StringIn ix(x);
-    rl_status_t st = ext->save(a.get(), &ox.c, &err);
+    rl::sdk::StringSink ox(x), oy(y);
+    rl::sdk::StringSource ix(x);
+    rl_status_t st = ext->save(a.get(), ox.stream(), &err);
     const char* what = "save";
     if (st == RL_STATUS_OK)
-      st = ext->load(b.get(), &ix.c, &err), what = "load into a second instance";
+      st = ext->load(b.get(), ix.stream(), &err), what = "load into a second instance";
     if (st == RL_STATUS_OK)
-      st = ext->save(b.get(), &oy.c, &err), what = "save of the loaded instance";
+      st = ext->save(b.get(), oy.stream(), &err), what = "save of the loaded instance";
     if (st != RL_STATUS_OK) {
       report_.fail(scope_, "env.state_round_trip",
                    std::string(what) + " returned " + status_text(st) + ": " + message(err));
@@ -153,7 +153,7 @@ class EnvExtensionCheck : EnvContext {
                            std::to_string(states);
           sum += o.probability;
         }
-        if (probability_problem.empty() && std::fabs(sum - 1.0) > 1e-9)
+        if (probability_problem.empty() && std::fabs(sum - 1.0) > RL_MODEL_PROBABILITY_TOLERANCE)
           probability_problem = sa + ": probabilities sum to " + std::to_string(sum);
       }
     }
@@ -218,9 +218,9 @@ class EnvExtensionCheck : EnvContext {
       return;
     }
     std::string text;
-    StringOut out(text);
+    rl::sdk::StringSink out(text);
     rl_error_t err{};
-    const rl_status_t st = ext->render ? ext->render(env.get(), &out.c, &err) : RL_STATUS_INTERNAL;
+    const rl_status_t st = ext->render ? ext->render(env.get(), out.stream(), &err) : RL_STATUS_INTERNAL;
     report_.expect(st == RL_STATUS_OK, scope_, "env.render_ansi",
                    st == RL_STATUS_OK
                        ? "rendered " + std::to_string(text.size()) + " bytes after 3 steps"

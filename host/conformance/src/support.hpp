@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "streams.hpp"
+#include <rl/sdk/streams.hpp>
 
 namespace rl::host::check {
 

@@ -204,7 +204,7 @@ std::string check_outcomes(std::span<const rl_model_outcome_t> outcomes, uint64_
     if (o.terminal > 1) return which + "terminal flag " + std::to_string(o.terminal) + " is not 0 or 1";
     sum += o.probability;
   }
-  if (std::fabs(sum - 1) > 1e-6) return "the probabilities sum to " + std::to_string(sum) + ", not 1";
+  if (std::fabs(sum - 1) > RL_MODEL_PROBABILITY_TOLERANCE) return "the probabilities sum to " + std::to_string(sum) + ", not 1";
   return {};
 }
 

@@ -3,6 +3,7 @@
 
 #include <rl/host/runner.hpp>
 #include <rl/host/scenario.hpp>
+#include <rl/sdk/format.hpp>
 #include <string>
 #include <vector>
 
@@ -16,7 +17,7 @@ void write_results(const std::string& dir, const Scenario& scenario, const RunRe
                    const std::vector<ExpectationResult>& expectations, bool passed);
 
 // Shortest text that reads back as the same double ("0.1", "1e-05", "3").
-std::string format_number(double x);
+using rl::sdk::format_number;
 
 // The bytes of a file; throws UsageError("cannot read '<path>'").
 std::string read_file(const std::string& path);

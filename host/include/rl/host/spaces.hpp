@@ -1,10 +1,8 @@
-// rl/host/spaces.hpp — checking, describing and testing membership of the
-// spaces plugins report.
+// rl/host/spaces.hpp — checking and describing the spaces plugins report.
 #pragma once
 
 #include <rl/plugin.h>
 
-#include <cstdint>
 #include <string>
 
 namespace rl::host {
@@ -13,17 +11,6 @@ namespace rl::host {
 void validate_space(const rl_space_t& space, const std::string& who, const char* which);
 // "discrete(4)" or "box[2] in [-1, 1]".
 std::string describe_space(const rl_space_t& space);
-bool box_contains(const rl_space_t& space, const double* value);
-// True if `value` (space.size elements) lies in the space. Inline: it runs
-// once per step.
-inline bool space_contains(const rl_space_t& space, const double* value) {
-  if (space.kind == RL_SPACE_DISCRETE) {
-    const double x = value[0];
-    // In range first (which also rejects NaN), then integral.
-    return x >= 0.0 && x < static_cast<double>(space.n) &&
-           x == static_cast<double>(static_cast<uint64_t>(x));
-  }
-  return box_contains(space, value);
-}
+// Membership is plugin.h's rl_space_contains, the one definition.
 
 }  // namespace rl::host

@@ -45,6 +45,7 @@
 #include <initializer_list>
 #include <optional>
 #include <rl/sdk/error.hpp>
+#include <rl/sdk/format.hpp>
 #include <rl/sdk/params.hpp>
 #include <string>
 #include <string_view>
@@ -62,14 +63,6 @@ struct RealMatrix {
   size_t columns = 0;
   bool operator==(const RealMatrix&) const = default;
 };
-
-// A number as parameter messages write it: the shortest text that reads back
-// as the same double (0.1, 1e-12, 100).
-inline std::string format_number(double x) {
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, x);
-  return std::string(buf, r.ptr);
-}
 
 // The error for a parameter value that its plugin refuses:
 // "td3: 'batch_size' = 200; must not exceed buffer_size (100)".

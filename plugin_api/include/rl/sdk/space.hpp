@@ -66,19 +66,16 @@ class Space {
   // Number of doubles in a flat value.
   uint64_t size() const { return size_; }
 
-  // True when `value` lies in the space (discrete: an integer in [0, n);
-  // box: finite and within the bounds).
+  // True when `value` lies in the space: plugin.h's rl_space_contains (its
+  // discrete case written here with n cached, as it runs on every step).
   bool contains(std::span<const double> value) const {
-    if (is_discrete()) {
-      if (value.size() != 1) return false;
-      const double x = value[0];
-      return x >= 0.0 && x < n_double_ &&
-             x == static_cast<double>(static_cast<uint64_t>(x));
-    }
     if (value.size() != size()) return false;
-    for (size_t i = 0; i < value.size(); ++i)
-      if (!std::isfinite(value[i]) || value[i] < low_[i] || value[i] > high_[i]) return false;
-    return true;
+    if (is_discrete()) {
+      const double x = value[0];
+      return x >= 0.0 && x < n_double_ && x == static_cast<double>(static_cast<uint64_t>(x));
+    }
+    const rl_space_t c = to_c();
+    return rl_space_contains(&c, value.data()) != 0;
   }
 
   // A C view of this space, valid while this object lives unchanged.
