@@ -1,57 +1,47 @@
 #include "config.hpp"
 
-#include "presets.hpp"
-
-#include <rl/sdk/error.hpp>
-
 #include <cmath>
+
+#include "presets.hpp"
 
 namespace rl::gridworld {
 
-TrapMode trap_mode_from_string(const std::string& name) {
-  if (name == "penalty") return TrapMode::Penalty;
-  if (name == "terminal") return TrapMode::Terminal;
-  if (name == "restart") return TrapMode::Restart;
-  throw sdk::invalid_argument("gridworld: 'trap' = \"" + name +
-                              "\"; allowed are \"penalty\", \"terminal\", \"restart\"");
-}
-
-const char* to_string(TrapMode mode) {
-  switch (mode) {
-    case TrapMode::Penalty: return "penalty";
-    case TrapMode::Terminal: return "terminal";
-    case TrapMode::Restart: return "restart";
-  }
-  return "?";
-}
+const char* to_string(TrapMode mode) { return kTrapModes[static_cast<size_t>(mode)]; }
 
 void Config::validate() const {
-  if (actions != 4 && actions != 5)
-    throw sdk::invalid_argument("gridworld: 'actions' = " + std::to_string(actions) +
-                                "; allowed are 4 (up, right, down, left) or 5 (and stay)");
-  if (!(slip >= 0.0 && slip <= 1.0))
-    throw sdk::invalid_argument("gridworld: 'slip' = " + std::to_string(slip) +
-                                "; allowed is a probability in [0, 1]");
+  Parameters::schema.check(Parameters::of(*this), "gridworld");
   const double rewards[] = {reward_boundary, reward_target, reward_trap, reward_step};
   const char* names[] = {"reward_boundary", "reward_target", "reward_trap", "reward_step"};
   for (int i = 0; i < 4; ++i)
     if (!std::isfinite(rewards[i]))
-      throw sdk::invalid_argument(std::string("gridworld: '") + names[i] +
-                                  "' is not finite; allowed is any finite number");
+      sdk::bad_param("gridworld", names[i], rewards[i], "must be a finite number");
 }
 
-Config Config::from_params(const sdk::Params& params) {
-  Config c = params.has("preset") ? preset(params.string("preset")) : Config{};
-  if (params.has("layout")) c.layout = params.strings("layout");
-  if (params.has("actions")) c.actions = static_cast<int>(params.integer("actions"));
-  if (params.has("reward_boundary")) c.reward_boundary = params.real("reward_boundary");
-  if (params.has("reward_target")) c.reward_target = params.real("reward_target");
-  if (params.has("reward_trap")) c.reward_trap = params.real("reward_trap");
-  if (params.has("reward_step")) c.reward_step = params.real("reward_step");
-  if (params.has("slip")) c.slip = params.real("slip");
-  if (params.has("target_terminal")) c.target_terminal = params.boolean("target_terminal");
-  if (params.has("trap")) c.trap = trap_mode_from_string(params.string("trap"));
-  c.validate();
+Parameters Parameters::of(const Config& c) {
+  Parameters p;
+  p.layout = c.layout;
+  p.actions = c.actions;
+  p.reward_boundary = c.reward_boundary;
+  p.reward_target = c.reward_target;
+  p.reward_trap = c.reward_trap;
+  p.reward_step = c.reward_step;
+  p.slip = c.slip;
+  p.target_terminal = c.target_terminal;
+  p.trap = c.trap;
+  return p;
+}
+
+Config Parameters::world() const {
+  Config c = gridworld::preset(preset.value_or("lecture3x3"));
+  if (layout) c.layout = *layout;
+  if (actions) c.actions = *actions;
+  if (reward_boundary) c.reward_boundary = *reward_boundary;
+  if (reward_target) c.reward_target = *reward_target;
+  if (reward_trap) c.reward_trap = *reward_trap;
+  if (reward_step) c.reward_step = *reward_step;
+  if (slip) c.slip = *slip;
+  if (target_terminal) c.target_terminal = *target_terminal;
+  if (trap) c.trap = *trap;
   return c;
 }
 

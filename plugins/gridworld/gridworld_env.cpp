@@ -20,7 +20,7 @@ GridWorld::GridWorld(const Config& config)
       position_(layout_.start()) {}
 
 GridWorld::GridWorld(const sdk::Params& params, const sdk::Host&)
-    : GridWorld(Config::from_params(params)) {}
+    : GridWorld(Parameters::schema.read(params, "gridworld").world()) {}
 
 uint32_t GridWorld::reset(uint64_t seed) {
   rng_.reseed(seed);
@@ -72,8 +72,8 @@ void GridWorld::load(sdk::ByteReader& in) {
                                 " cells, this grid has " + std::to_string(layout_.cells()));
   const auto position = in.pod<uint32_t>();
   if (position >= cells || layout_.at(position) == Cell::Wall)
-    throw sdk::Error(RL_STATUS_IO, "gridworld checkpoint: corrupt agent position " +
-                                       std::to_string(position));
+    throw sdk::Error(RL_STATUS_IO,
+                     "gridworld checkpoint: corrupt agent position " + std::to_string(position));
   sdk::Rng rng;
   in.rng(rng);
   const auto success = in.pod<uint8_t>();

@@ -6,8 +6,22 @@ namespace rl::gridworld {
 
 namespace {
 
-// States s1..s9 row-major (0..8): traps s5 and s7, target s9.
-Config lecture3x3() { return Config{}; }
+// States s1..s9 row-major (0..8): traps s5 and s7, target s9. Its rules are
+// those of a scenario that sets neither a preset nor the parameter (the docs
+// of the schema in config.hpp name them).
+Config lecture3x3() {
+  Config c;
+  c.layout = {"S..", ".X.", "X.G"};
+  c.actions = 5;
+  c.reward_boundary = -1.0;
+  c.reward_target = 1.0;
+  c.reward_trap = -1.0;
+  c.reward_step = 0.0;
+  c.slip = 0.0;
+  c.target_terminal = true;
+  c.trap = TrapMode::Penalty;
+  return c;
+}
 
 // Gymnasium FrozenLake with is_slippery: holes (H) are terminal traps paying
 // 0, the goal pays 1, and the move goes in the intended direction or either

@@ -2,15 +2,11 @@
 // CliffWalking, with their usual rules.
 #pragma once
 
-#include "config.hpp"
-
 #include <string>
 
-namespace rl::gridworld {
+#include "config.hpp"
 
-// NULL-terminated, for the parameter schema's choices.
-inline constexpr const char* kPresetNames[] = {"lecture3x3", "frozenlake4x4", "frozenlake8x8",
-                                               "cliffwalking", nullptr};
+namespace rl::gridworld {
 
 // Throws sdk::invalid_argument for an unknown name.
 Config preset(const std::string& name);

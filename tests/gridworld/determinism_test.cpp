@@ -1,10 +1,9 @@
 // Same seed, same episode; a checkpoint continues exactly.
-#include "test_support.hpp"
-
-#include <catch2/catch.hpp>
-
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <cstring>
+
+#include "test_support.hpp"
 
 using namespace rl::gridworld;
 
@@ -99,7 +98,7 @@ TEST_CASE("determinism: save mid-episode, load, and the rest of the episode repe
 
   // A checkpoint of another map is refused.
   buffer.read_at = 0;
-  GridWorld lecture(Config{});
+  GridWorld lecture(preset("lecture3x3"));
   rl::sdk::ByteReader again(&in);
   REQUIRE_THROWS_WITH(lecture.load(again), Catch::Matchers::Contains("16 cells"));
 }

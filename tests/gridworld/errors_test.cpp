@@ -1,8 +1,8 @@
 // Bad layouts and parameter values: each error names the parameter, where
 // it went wrong, and what is allowed.
-#include "test_support.hpp"
-
 #include <catch2/catch.hpp>
+
+#include "test_support.hpp"
 
 using namespace rl::gridworld;
 using Catch::Matchers::Contains;
@@ -10,7 +10,7 @@ using Catch::Matchers::Contains;
 namespace {
 
 GridWorld with_layout(std::vector<std::string> rows) {
-  Config c;
+  Config c = preset("lecture3x3");
   c.layout = std::move(rows);
   return GridWorld(c);
 }
@@ -27,14 +27,15 @@ TEST_CASE("errors: an unknown character names its row, column and the allowed on
   REQUIRE_THROWS_WITH(with_layout({"S..", ".XZ", "X.G"}),
                       Contains("'Z'") && Contains("row 1, column 2") && Contains("S (start)") &&
                           Contains("# (wall)"));
-  REQUIRE_THROWS_WITH(with_layout({"S..", ". .", "X.G"}), Contains("' '") && Contains("row 1, column 1"));
+  REQUIRE_THROWS_WITH(with_layout({"S..", ". .", "X.G"}),
+                      Contains("' '") && Contains("row 1, column 1"));
 }
 
 TEST_CASE("errors: exactly one start and at least one target") {
   REQUIRE_THROWS_WITH(with_layout({"...", ".X.", "X.G"}), Contains("no start 'S'"));
-  REQUIRE_THROWS_WITH(with_layout({"S..", ".S.", "X.G"}),
-                      Contains("second start") && Contains("row 1, column 1") &&
-                          Contains("row 0, column 0"));
+  REQUIRE_THROWS_WITH(with_layout({"S..", ".S.", "X.G"}), Contains("second start") &&
+                                                              Contains("row 1, column 1") &&
+                                                              Contains("row 0, column 0"));
   REQUIRE_THROWS_WITH(with_layout({"S..", ".X.", "X.."}), Contains("no target 'G'"));
   CHECK_NOTHROW(with_layout({"S.G", ".X.", "G.G"}));  // several targets are fine
 }
@@ -54,27 +55,30 @@ TEST_CASE("errors: the errors are invalid_argument statuses") {
 }
 
 TEST_CASE("errors: parameter values the C++ class receives directly are checked too") {
-  Config c;
+  Config c = preset("lecture3x3");
   c.actions = 3;
   REQUIRE_THROWS_WITH(GridWorld(c), Contains("'actions' = 3") && Contains("4") && Contains("5"));
-  c = Config{};
+  c = preset("lecture3x3");
   c.slip = 1.5;
   REQUIRE_THROWS_WITH(GridWorld(c), Contains("'slip'") && Contains("[0, 1]"));
-  c = Config{};
+  c = preset("lecture3x3");
   c.reward_step = NAN;
   REQUIRE_THROWS_WITH(GridWorld(c), Contains("'reward_step'") && Contains("finite"));
   REQUIRE_THROWS_WITH(preset("frozenlake5x5"), Contains("'preset'") && Contains("frozenlake5x5") &&
                                                    Contains("cliffwalking"));
-  REQUIRE_THROWS_WITH(trap_mode_from_string("explode"),
+  gridworld_test::ParamList trap;
+  trap.string("trap", "explode");
+  REQUIRE_THROWS_WITH(Parameters::schema.read(trap.params(), "gridworld"),
                       Contains("'trap'") && Contains("explode") && Contains("restart"));
 }
 
 TEST_CASE("errors: place() refuses walls and terminal cells") {
-  Config c;
+  Config c = preset("lecture3x3");
   c.layout = {"S#", "XG"};
   c.trap = TrapMode::Terminal;
   GridWorld env(c);
   env.reset(1);
-  for (uint32_t s : {1u, 2u, 3u, 4u}) REQUIRE_THROWS_WITH(env.place(s), Contains("state " + std::to_string(s)));
+  for (uint32_t s : {1u, 2u, 3u, 4u})
+    REQUIRE_THROWS_WITH(env.place(s), Contains("state " + std::to_string(s)));
   CHECK_NOTHROW(env.place(0));
 }

@@ -1,11 +1,10 @@
 // The tabular model: its conventions, and its agreement with step(), and
 // a known optimal value on FrozenLake as an end-to-end check.
-#include "test_support.hpp"
-
-#include <catch2/catch.hpp>
-
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <cmath>
+
+#include "test_support.hpp"
 
 using namespace rl::gridworld;
 
@@ -19,7 +18,7 @@ std::vector<rl_model_outcome_t> model(const GridWorld& env, uint64_t s, uint64_t
 
 Config custom(std::vector<std::string> layout, double slip, TrapMode trap, bool target_terminal,
               int actions) {
-  Config c;
+  Config c = preset("lecture3x3");
   c.layout = std::move(layout);
   c.slip = slip;
   c.trap = trap;
@@ -49,7 +48,8 @@ TEST_CASE("model: terminal states and walls are terminal self-loops with reward 
   }
 }
 
-TEST_CASE("model: a restart trap leads to S, not terminal, an absorbing G loops paying its reward") {
+TEST_CASE(
+    "model: a restart trap leads to S, not terminal, an absorbing G loops paying its reward") {
   const GridWorld restart(custom({"SX", ".G"}, 0.0, TrapMode::Restart, false, 4));
   const auto into = model(restart, 0, Right);
   REQUIRE(into.size() == 1);

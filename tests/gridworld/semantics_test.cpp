@@ -1,12 +1,11 @@
 // The rules of section 4: edges and walls, traps in their three modes, the
 // target terminal or absorbing, slip, and the episode metrics.
-#include "test_support.hpp"
-
-#include <catch2/catch.hpp>
-
 #include <algorithm>
 #include <array>
+#include <catch2/catch.hpp>
 #include <cmath>
+
+#include "test_support.hpp"
 
 using rl::gridworld::Config;
 using rl::gridworld::GridWorld;
@@ -26,7 +25,7 @@ double metric(const GridWorld& env, const char* name) {
 
 // A world whose rewards are all different, so each rule is visible.
 Config distinct_rewards(std::vector<std::string> layout) {
-  Config c;
+  Config c = preset("lecture3x3");
   c.layout = std::move(layout);
   c.reward_boundary = -2.0;
   c.reward_target = 10.0;
@@ -180,7 +179,7 @@ TEST_CASE("gridworld: stay never slips") {
 }
 
 TEST_CASE("gridworld: 4 actions means no stay") {
-  Config c;
+  Config c = preset("lecture3x3");
   c.actions = 4;
   GridWorld env(c);
   REQUIRE(env.action_space().n() == 4);
@@ -188,7 +187,7 @@ TEST_CASE("gridworld: 4 actions means no stay") {
 }
 
 TEST_CASE("gridworld: episode metrics are success, trap_visits, boundary_hits, reset by reset") {
-  GridWorld env(Config{});  // lecture 3x3: S.. / .X. / X.G, trap penalty
+  GridWorld env(preset("lecture3x3"));  // lecture 3x3: S.. / .X. / X.G, trap penalty
   env.reset(1);
   env.step(Up);     // bump
   env.step(Right);  // 1
@@ -212,13 +211,13 @@ TEST_CASE("gridworld: episode metrics are success, trap_visits, boundary_hits, r
 }
 
 TEST_CASE("gridworld: the ANSI render shows the grid, the agent and the colours") {
-  GridWorld env(Config{});
+  GridWorld env(preset("lecture3x3"));
   env.reset(1);
   env.step(Right);
   const std::string text = env.render_ansi();
-  CHECK(text.find("\x1b[7m.") != std::string::npos);      // the agent on state 1, reversed
-  CHECK(text.find("\x1b[1;31mX") != std::string::npos);   // a red trap
-  CHECK(text.find("\x1b[1;32mG") != std::string::npos);   // a green target
+  CHECK(text.find("\x1b[7m.") != std::string::npos);     // the agent on state 1, reversed
+  CHECK(text.find("\x1b[1;31mX") != std::string::npos);  // a red trap
+  CHECK(text.find("\x1b[1;32mG") != std::string::npos);  // a green target
   CHECK(text.find("state 1 (row 0, column 1)") != std::string::npos);
   CHECK(std::count(text.begin(), text.end(), '\n') == 4);  // 3 rows and the status line
 }
