@@ -14,10 +14,12 @@ State euler_step(const State& s, double force) {
   const double sintheta = std::sin(theta);
   // Florian (2005), eqs. 21–22 without friction, in Gymnasium's order:
   // temp = (F + m_p l θ̇² sin θ) / (m_c + m_p)
-  const double temp = (force + C::polemass_length * theta_dot * theta_dot * sintheta) / C::total_mass;
+  const double temp =
+      (force + C::polemass_length * theta_dot * theta_dot * sintheta) / C::total_mass;
   // θ̈ = (g sin θ − cos θ · temp) / (l (4/3 − m_p cos² θ / (m_c + m_p)))
-  const double thetaacc = (C::gravity * sintheta - costheta * temp) /
-                          (C::length * (4.0 / 3.0 - C::masspole * costheta * costheta / C::total_mass));
+  const double thetaacc =
+      (C::gravity * sintheta - costheta * temp) /
+      (C::length * (4.0 / 3.0 - C::masspole * costheta * costheta / C::total_mass));
   // ẍ = temp − m_p l θ̈ cos θ / (m_c + m_p)
   const double xacc = temp - C::polemass_length * thetaacc * costheta / C::total_mass;
   // Explicit Euler: positions advance with the old velocities.
@@ -31,12 +33,10 @@ bool out_of_bounds(const State& s) {
 }
 
 CartPole::CartPole(const sdk::Params& params, const sdk::Host&)
-    : CartPole(params.integer("max_episode_steps")) {}
+    : CartPole(Config::schema.read(params, "cartpole")) {}
 
-CartPole::CartPole(int64_t max_episode_steps) : max_episode_steps_(max_episode_steps) {
-  if (max_episode_steps_ < 1)
-    throw sdk::invalid_argument("cartpole: 'max_episode_steps' is " +
-                                std::to_string(max_episode_steps_) + "; it must be at least 1");
+CartPole::CartPole(const Config& config) : max_episode_steps_(config.max_episode_steps) {
+  Config::schema.check(config, "cartpole");
 }
 
 sdk::Space CartPole::observation_space() const {
@@ -100,7 +100,9 @@ std::string CartPole::render_ansi() const {
   top[col] = pole;
   cart[col] = '#';
   std::ostringstream s;
-  s << top << "\n" << cart << "\n" << std::string(width, '=') << "\n"
+  s << top << "\n"
+    << cart << "\n"
+    << std::string(width, '=') << "\n"
     << "step " << steps_ << "  x " << state_[0] << "  x_dot " << state_[1] << "  theta "
     << state_[2] << "  theta_dot " << state_[3] << "\n";
   return s.str();

@@ -8,10 +8,9 @@
 // casts observations to float32; here observations are the float64 state.
 #pragma once
 
-#include <rl/sdk.hpp>
-
 #include <array>
 #include <cstdint>
+#include <rl/sdk.hpp>
 #include <span>
 #include <string>
 #include <vector>
@@ -32,6 +31,16 @@ struct Constants {
   static constexpr double x_threshold = 2.4;
 };
 
+// The parameters of `cartpole`: each declared once, in `schema`.
+struct Config {
+  int64_t max_episode_steps;  // truncation after this many steps
+
+  static constexpr auto schema = sdk::schema<Config>(
+      sdk::param("max_episode_steps", &Config::max_episode_steps, 500)
+          .min(1)
+          .doc("Steps after which the environment truncates the episode (CartPole-v1: 500)."));
+};
+
 // (x, x_dot, theta, theta_dot)
 using State = std::array<double, 4>;
 
@@ -44,7 +53,8 @@ bool out_of_bounds(const State& s);
 class CartPole : public sdk::Env, public sdk::Checkpointable, public sdk::AnsiRender {
  public:
   CartPole(const sdk::Params& params, const sdk::Host& host);
-  explicit CartPole(int64_t max_episode_steps = 500);
+  // Throws sdk::invalid_argument for a parameter outside its schema row.
+  explicit CartPole(const Config& config = Config::schema.defaults());
 
   sdk::Space observation_space() const override;
   sdk::Space action_space() const override;

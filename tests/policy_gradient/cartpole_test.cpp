@@ -156,7 +156,9 @@ TEST_CASE("cartpole: a balanced pole is truncated at 500 steps and counts as suc
 }
 
 TEST_CASE("cartpole: max_episode_steps below 1 is refused, naming the parameter") {
-  REQUIRE_THROWS_WITH(CartPole(0), Catch::Contains("max_episode_steps") && Catch::Contains("0"));
+  rl::cartpole::Config c = rl::cartpole::Config::schema.defaults();
+  c.max_episode_steps = 0;
+  REQUIRE_THROWS_WITH(CartPole(c), Catch::Contains("max_episode_steps") && Catch::Contains("0"));
 }
 
 TEST_CASE("cartpole: save and load continue the episode exactly") {
