@@ -18,7 +18,8 @@ double angle_normalize(double theta) {
 State dynamics(const State& s, double u, double g) {
   using C = Constants;
   double theta_dot =
-      s.theta_dot + (3.0 * g / (2.0 * C::l) * std::sin(s.theta) + 3.0 / (C::m * C::l * C::l) * u) * C::dt;
+      s.theta_dot +
+      (3.0 * g / (2.0 * C::l) * std::sin(s.theta) + 3.0 / (C::m * C::l * C::l) * u) * C::dt;
   theta_dot = std::clamp(theta_dot, -C::max_speed, C::max_speed);
   return {s.theta + theta_dot * C::dt, theta_dot};
 }
@@ -28,20 +29,22 @@ double reward(const State& s, double u) {
   return -(th * th + 0.1 * s.theta_dot * s.theta_dot + 0.001 * u * u);
 }
 
-Pendulum::Pendulum(const sdk::Params& params, const sdk::Host&)
-    : Pendulum(params.real("g"), params.integer("max_episode_steps")) {}
+void Config::validate() const {
+  schema.check(*this, "pendulum");
+  if (!std::isfinite(g)) sdk::bad_param("pendulum", "g", g, "must be finite");
+}
 
-Pendulum::Pendulum(double g, int64_t max_episode_steps)
-    : g_(g), max_episode_steps_(max_episode_steps) {
-  if (!std::isfinite(g))
-    throw sdk::invalid_argument("pendulum: 'g' = " + std::to_string(g) + " (must be finite)");
-  if (max_episode_steps < 1)
-    throw sdk::invalid_argument("pendulum: 'max_episode_steps' = " +
-                                std::to_string(max_episode_steps) + " (must be >= 1)");
+Pendulum::Pendulum(const sdk::Params& params, const sdk::Host&)
+    : Pendulum(Config::schema.read(params, "pendulum")) {}
+
+Pendulum::Pendulum(const Config& config)
+    : g_(config.g), max_episode_steps_(config.max_episode_steps) {
+  config.validate();
 }
 
 sdk::Space Pendulum::observation_space() const {
-  return sdk::Space::box({3}, {-1.0, -1.0, -Constants::max_speed}, {1.0, 1.0, Constants::max_speed});
+  return sdk::Space::box({3}, {-1.0, -1.0, -Constants::max_speed},
+                         {1.0, 1.0, Constants::max_speed});
 }
 
 sdk::Space Pendulum::action_space() const {
@@ -95,8 +98,8 @@ void Pendulum::load(sdk::ByteReader& in) {
 
 std::string Pendulum::render_ansi() const {
   std::ostringstream s;
-  s << "pendulum: theta = " << angle_normalize(state_.theta) << " rad from upright, theta_dot = "
-    << state_.theta_dot << " rad/s, step " << steps_ << "\n";
+  s << "pendulum: theta = " << angle_normalize(state_.theta)
+    << " rad from upright, theta_dot = " << state_.theta_dot << " rad/s, step " << steps_ << "\n";
   return s.str();
 }
 

@@ -15,9 +15,8 @@
 // steps of the episode (the pendulum swung up and stayed up), else 0.
 #pragma once
 
-#include <rl/sdk.hpp>
-
 #include <cstdint>
+#include <rl/sdk.hpp>
 #include <span>
 #include <string>
 #include <vector>
@@ -46,13 +45,29 @@ State dynamics(const State& s, double u, double g);
 // −(norm(θ)² + 0.1 θ̇² + 0.001 u²), evaluated at the state before the step.
 double reward(const State& s, double u);
 
+// The parameters of `pendulum`: each declared once, in `schema`.
+struct Config {
+  double g;                   // acceleration of gravity, m/s²
+  int64_t max_episode_steps;  // truncation after this many steps
+
+  static constexpr auto schema = sdk::schema<Config>(
+      sdk::param("g", &Config::g, 10.0).doc("Acceleration of gravity in m/s^2 (Pendulum-v1: 10)."),
+      sdk::param("max_episode_steps", &Config::max_episode_steps, 200)
+          .min(1)
+          .doc("Steps after which the environment truncates the episode (Pendulum-v1: 200)."));
+
+  // Checks each parameter against its row, and that g is finite; throws
+  // sdk::invalid_argument naming the parameter.
+  void validate() const;
+};
+
 class Pendulum : public sdk::Env, public sdk::Checkpointable, public sdk::AnsiRender {
  public:
   static constexpr int64_t success_window = 50;
   static constexpr double success_angle = 0.5;
 
   Pendulum(const sdk::Params& params, const sdk::Host& host);
-  explicit Pendulum(double g = 10.0, int64_t max_episode_steps = 200);
+  explicit Pendulum(const Config& config = Config::schema.defaults());
 
   sdk::Space observation_space() const override;
   sdk::Space action_space() const override;

@@ -3,16 +3,9 @@
 
 namespace {
 
-constexpr rl_param_spec_t kParams[] = {
-    {"g", RL_PARAM_REAL, 0, 0, 0, "10.0", nullptr,
-     "Acceleration of gravity in m/s^2 (Pendulum-v1: 10)."},
-    {"max_episode_steps", RL_PARAM_INT, RL_PARAM_HAS_MIN, 1, 0, "200", nullptr,
-     "Steps after which the environment truncates the episode (Pendulum-v1: 200)."},
-};
-
-constexpr auto kPendulum = rl::sdk::env_descriptor(
+const auto kPendulum = rl::sdk::env_descriptor<rl::pendulum::Config::schema>(
     "pendulum", "Pendulum-v1", "1.0.0",
-    "Gymnasium's Pendulum-v1: swing a torque-limited pendulum up and hold it upright.", kParams);
+    "Gymnasium's Pendulum-v1: swing a torque-limited pendulum up and hold it upright.");
 
 }  // namespace
 

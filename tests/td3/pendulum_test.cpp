@@ -1,12 +1,10 @@
 // Pendulum-v1 against the published equations (Gymnasium's pendulum.py),
 // stepped by hand.
-#include <pendulum.hpp>
-
 #include <catch2/catch.hpp>
-
 #include <cmath>
 #include <cstring>
 #include <numbers>
+#include <pendulum.hpp>
 #include <string>
 #include <vector>
 
@@ -114,7 +112,9 @@ TEST_CASE("pendulum: truncated after 200 steps, never terminated, success when h
   env.episode_metrics(metrics);
   CHECK(metrics[0].value == 0.0);
 
-  Pendulum short_env(10.0, 5);
+  rl::pendulum::Config five = rl::pendulum::Config::schema.defaults();
+  five.max_episode_steps = 5;
+  Pendulum short_env(five);
   short_env.reset(1, obs);
   for (int t = 1; t <= 5; ++t) CHECK(short_env.step(zero, next).truncated == (t == 5));
 }
@@ -124,8 +124,12 @@ TEST_CASE("pendulum: spaces and parameter errors") {
   CHECK(env.action_space().low() == std::vector<double>{-2.0});
   CHECK(env.action_space().high() == std::vector<double>{2.0});
   CHECK(env.observation_space().high() == std::vector<double>{1.0, 1.0, 8.0});
-  CHECK_THROWS_WITH(Pendulum(10.0, 0), Catch::Contains("max_episode_steps") && Catch::Contains("0"));
-  CHECK_THROWS_WITH(Pendulum(std::nan(""), 200), Catch::Contains("'g'"));
+  rl::pendulum::Config c = rl::pendulum::Config::schema.defaults();
+  c.max_episode_steps = 0;
+  CHECK_THROWS_WITH(Pendulum(c), Catch::Contains("max_episode_steps") && Catch::Contains("0"));
+  c = rl::pendulum::Config::schema.defaults();
+  c.g = std::nan("");
+  CHECK_THROWS_WITH(Pendulum(c), Catch::Contains("'g'"));
 }
 
 TEST_CASE("pendulum: a saved state continues identically") {
@@ -136,7 +140,8 @@ TEST_CASE("pendulum: a saved state continues identically") {
   for (int t = 0; t < 20; ++t) env.step(u, next);
   std::string bytes;
   const rl_ostream_t out{&bytes, [](const rl_ostream_t* s, const void* p, uint64_t n) -> int64_t {
-                           static_cast<std::string*>(s->ctx)->append(static_cast<const char*>(p), n);
+                           static_cast<std::string*>(s->ctx)->append(static_cast<const char*>(p),
+                                                                     n);
                            return static_cast<int64_t>(n);
                          }};
   rl::sdk::ByteWriter w(&out);
