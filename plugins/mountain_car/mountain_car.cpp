@@ -18,13 +18,11 @@ State dynamics(const State& s, int action) {
 }
 
 MountainCar::MountainCar(const sdk::Params& params, const sdk::Host&)
-    : MountainCar(params.integer("max_episode_steps"), params.real("goal_velocity")) {}
+    : MountainCar(Config::schema.read(params, "mountain_car")) {}
 
-MountainCar::MountainCar(int64_t max_episode_steps, double goal_velocity)
-    : max_episode_steps_(max_episode_steps), goal_velocity_(goal_velocity) {
-  if (max_episode_steps_ < 1)
-    throw sdk::invalid_argument("mountain_car: 'max_episode_steps' is " +
-                                std::to_string(max_episode_steps_) + "; it needs at least 1");
+MountainCar::MountainCar(const Config& config)
+    : max_episode_steps_(config.max_episode_steps), goal_velocity_(config.goal_velocity) {
+  Config::schema.check(config, "mountain_car");
 }
 
 sdk::Space MountainCar::observation_space() const {
@@ -84,9 +82,9 @@ std::string MountainCar::render_ansi() const {
   using C = Constants;
   constexpr int width = 60;
   const auto column = [](double x) {
-    return std::clamp(static_cast<int>((x - C::min_position) / (C::max_position - C::min_position) *
-                                       (width - 1)),
-                      0, width - 1);
+    return std::clamp(
+        static_cast<int>((x - C::min_position) / (C::max_position - C::min_position) * (width - 1)),
+        0, width - 1);
   };
   std::string strip(width, '_');
   strip[column(C::goal_position)] = '|';

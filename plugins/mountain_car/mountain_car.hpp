@@ -12,10 +12,9 @@
 // observations to float32; here observations are the float64 state.
 #pragma once
 
-#include <rl/sdk.hpp>
-
 #include <array>
 #include <cstdint>
+#include <rl/sdk.hpp>
 #include <span>
 #include <string>
 #include <vector>
@@ -38,10 +37,24 @@ using State = std::array<double, 2>;
 // One step of the dynamics under action 0, 1 or 2.
 State dynamics(const State& s, int action);
 
+// The parameters of `mountain_car`: each declared once, in `schema`.
+struct Config {
+  int64_t max_episode_steps;  // truncation after this many steps
+  double goal_velocity;       // velocity needed at the goal position to terminate
+
+  static constexpr auto schema = sdk::schema<Config>(
+      sdk::param("max_episode_steps", &Config::max_episode_steps, 200)
+          .min(1)
+          .doc("Steps after which the environment truncates the episode (MountainCar-v0: 200)."),
+      sdk::param("goal_velocity", &Config::goal_velocity, 0.0)
+          .doc("Velocity the car needs at position 0.5 to terminate (MountainCar-v0: 0)."));
+};
+
 class MountainCar : public sdk::Env, public sdk::Checkpointable, public sdk::AnsiRender {
  public:
   MountainCar(const sdk::Params& params, const sdk::Host& host);
-  explicit MountainCar(int64_t max_episode_steps = 200, double goal_velocity = 0.0);
+  // Throws sdk::invalid_argument for a parameter outside its schema row.
+  explicit MountainCar(const Config& config = Config::schema.defaults());
 
   sdk::Space observation_space() const override;
   sdk::Space action_space() const override;

@@ -4,12 +4,11 @@
 #include "mountain_car.hpp"
 
 #include <catch2/catch.hpp>
-
 #include <cmath>
 
+using rl::mountain_car::dynamics;
 using rl::mountain_car::MountainCar;
 using rl::mountain_car::State;
-using rl::mountain_car::dynamics;
 
 TEST_CASE("mountain car: three steps from (-0.5, 0) worked by hand") {
   // a = 2: v = 0.001 − 0.0025·cos(−1.5) = 0.001 − 0.0025 × 0.0707372 = 0.000823157
@@ -59,7 +58,7 @@ TEST_CASE("mountain car: reset in U(-0.6, -0.4) with zero velocity, same seed sa
     env.reset(seed, again);
     REQUIRE(again[0] == obs[0]);
   }
-  REQUIRE(low < -0.59);   // the whole interval is used
+  REQUIRE(low < -0.59);  // the whole interval is used
   REQUIRE(high > -0.41);
 }
 
@@ -109,7 +108,9 @@ TEST_CASE("mountain car: the energy-pumping policy reaches the goal, termination
 }
 
 TEST_CASE("mountain car: goal_velocity is honoured") {
-  MountainCar env(200, 0.05);
+  rl::mountain_car::Config c = rl::mountain_car::Config::schema.defaults();
+  c.goal_velocity = 0.05;
+  MountainCar env(c);
   double obs[2];
   env.reset(0, obs);
   env.set_state({0.49, 0.02});  // reaches 0.5097 with velocity 0.0197 < 0.05
