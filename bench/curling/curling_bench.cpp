@@ -19,29 +19,19 @@ using namespace rl::curling;
 
 namespace {
 
-// 8 stones in and in front of the house; the take-out aims at (0.05, 0.2).
-std::vector<Stone> eight_stones() {
-  const double xy[8][3] = {{0.05, 0.2, 1}, {-0.6, 0.9, 1},  {0.7, -0.5, 0}, {-0.3, 2.6, 1},
-                           {0.4, 3.8, 0},  {-1.1, -0.3, 0}, {1.2, 1.4, 1},  {0.0, -1.3, 0}};
-  std::vector<Stone> s;
-  for (const auto& r : xy) {
-    Stone t;
-    t.x = r[0];
-    t.y = r[1];
-    t.team = static_cast<int>(r[2]);
-    s.push_back(t);
-  }
-  return s;
+// 8 stones in and in front of the house, [x, y, team] rows; the take-out aims
+// at (0.05, 0.2).
+rl::sdk::RealMatrix eight_stones() {
+  return {{0.05, 0.2, 1, -0.6, 0.9,  1, 0.7, -0.5, 0, -0.3, 2.6,  1,
+           0.4,  3.8, 0, -1.1, -0.3, 0, 1.2, 1.4,  1, 0.0,  -1.3, 0},
+          3};
 }
 
 CurlingConfig config(Backend backend, bool takeout, bool fixed_step) {
-  CurlingConfig c;
+  CurlingConfig c = CurlingConfig::schema.defaults();
   c.backend = backend;
-  c.physics.fixed_step = fixed_step;
-  if (takeout) {
-    c.has_layout = true;
-    c.layout = eight_stones();
-  }
+  c.integrator = fixed_step ? Integrator::fixed_step : Integrator::fast;
+  if (takeout) c.layout = eight_stones();
   return c;  // default noise: every seed throws a slightly different stone
 }
 
@@ -60,9 +50,10 @@ struct Spread {
 
 Spread spread(Backend backend, bool takeout, bool fixed_a, double dt_a, bool fixed_b, double dt_b) {
   CurlingConfig ca = config(backend, takeout, fixed_a), cb = config(backend, takeout, fixed_b);
-  ca.physics.dt = dt_a;
-  cb.physics.dt = dt_b;
-  CurlingEnv a(ca), b(cb);
+  PhysicsConfig pa = ca.physics(), pb = cb.physics();
+  pa.dt = dt_a;
+  pb.dt = dt_b;
+  CurlingEnv a(ca, pa), b(cb, pb);
   std::array<double, 60> obs{};
   const auto act = action(takeout);
   std::vector<double> worst;

@@ -11,11 +11,7 @@ namespace rl::curling {
 
 namespace {
 
-std::string num(double x) {
-  std::ostringstream s;
-  s << x;
-  return s.str();
-}
+std::string num(double x) { return sdk::format_number(x); }
 
 // Two stones overlap (or touch) when their centres are closer than 2R + gap.
 bool overlaps(const Stone& a, const std::vector<Stone>& others, double gap) {
@@ -26,62 +22,57 @@ bool overlaps(const Stone& a, const std::vector<Stone>& others, double gap) {
 
 }  // namespace
 
-CurlingConfig CurlingConfig::from_params(const sdk::Params& p) {
-  CurlingConfig c;
-  c.backend = p.string("backend") == "ode" ? Backend::ode : Backend::box2d;
-  c.physics.ice.friction = p.string("friction") == "constant" ? Friction::constant : Friction::fcv1;
-  c.physics.ice.mu = p.real("mu");
-  c.physics.ice.curl_rate = p.boolean("curl") ? p.real("curl_rate") : 0.0;
-  c.physics.restitution = p.real("restitution");
-  c.physics.fixed_step = p.string("integrator") == "fixed_step";
-  c.noise_speed = p.real("noise_speed");
-  c.noise_angle = p.real("noise_angle");
-  c.v_min = p.real("v_min");
-  c.v_max = p.real("v_max");
-  c.angle_max = p.real("angle_max");
-  c.omega_max = p.real("omega_max");
-  c.stones = static_cast<int>(p.integer("stones"));
-  const std::string reward = p.string("reward");
-  c.reward = reward == "end"        ? Reward::end
-             : reward == "distance" ? Reward::distance
-                                    : Reward::rings;
+void CurlingConfig::validate() const {
+  schema.check(*this, "curling");
+  if (!(v_min < v_max))
+    sdk::bad_param("curling", "v_min", v_min,
+                   "must be below 'v_max' = " + sdk::format_number(v_max));
+  layout_stones();
+}
 
-  if (!(c.v_min < c.v_max))
-    throw sdk::invalid_argument("curling: 'v_min' = " + num(c.v_min) +
-                                " must be below 'v_max' = " + num(c.v_max));
-  if (p.has("layout")) {
-    const std::vector<double> v = p.reals("layout");
-    const size_t columns = p.columns("layout");
-    if (!v.empty() && columns != 3)
-      throw sdk::invalid_argument(
-          "curling: 'layout' must be a list of [x, y, team] rows; got rows of " +
-          std::to_string(columns) + " numbers");
-    if (v.size() / 3 > max_observed_stones)
-      throw sdk::invalid_argument("curling: 'layout' has " + std::to_string(v.size() / 3) +
-                                  " stones; at most 15 are allowed");
-    if (c.stones != 0)
-      throw sdk::invalid_argument("curling: give either 'stones' (" + std::to_string(c.stones) +
-                                  ") or 'layout', not both");
-    c.has_layout = true;
-    for (size_t i = 0; i + 2 < v.size(); i += 3) {
-      Stone s;
-      s.x = v[i];
-      s.y = v[i + 1];
-      const std::string row = "curling: 'layout' row " + std::to_string(i / 3 + 1) + " ";
-      if (v[i + 2] != 0.0 && v[i + 2] != 1.0)
-        throw sdk::invalid_argument(row + "has team " + num(v[i + 2]) + "; team must be 0 or 1");
-      s.team = static_cast<int>(v[i + 2]);
-      if (std::abs(s.x) + stone::radius >= sheet::side_x ||
-          s.y + stone::radius < sheet::back_line_y || s.y > sheet::far_hog_y)
-        throw sdk::invalid_argument(row + "places a stone at (" + num(s.x) + ", " + num(s.y) +
-                                    "); it must lie in play: |x| < 2.23, -1.974 <= y <= 6.401");
-      if (overlaps(s, c.layout, 0.0))
-        throw sdk::invalid_argument(row + "places a stone at (" + num(s.x) + ", " + num(s.y) +
-                                    ") overlapping an earlier one");
-      c.layout.push_back(s);
-    }
+std::vector<Stone> CurlingConfig::layout_stones() const {
+  std::vector<Stone> out;
+  if (!layout) return out;
+  const std::vector<double>& v = layout->values;
+  const size_t columns = layout->columns;
+  if (!v.empty() && columns != 3)
+    throw sdk::invalid_argument(
+        "curling: 'layout' must be a list of [x, y, team] rows; got rows of " +
+        std::to_string(columns) + " numbers");
+  if (v.size() / 3 > max_observed_stones)
+    throw sdk::invalid_argument("curling: 'layout' has " + std::to_string(v.size() / 3) +
+                                " stones; at most 15 are allowed");
+  if (stones != 0)
+    throw sdk::invalid_argument("curling: give either 'stones' (" + std::to_string(stones) +
+                                ") or 'layout', not both");
+  for (size_t i = 0; i + 2 < v.size(); i += 3) {
+    Stone s;
+    s.x = v[i];
+    s.y = v[i + 1];
+    const std::string row = "curling: 'layout' row " + std::to_string(i / 3 + 1) + " ";
+    if (v[i + 2] != 0.0 && v[i + 2] != 1.0)
+      throw sdk::invalid_argument(row + "has team " + num(v[i + 2]) + "; team must be 0 or 1");
+    s.team = static_cast<int>(v[i + 2]);
+    if (std::abs(s.x) + stone::radius >= sheet::side_x ||
+        s.y + stone::radius < sheet::back_line_y || s.y > sheet::far_hog_y)
+      throw sdk::invalid_argument(row + "places a stone at (" + num(s.x) + ", " + num(s.y) +
+                                  "); it must lie in play: |x| < 2.23, -1.974 <= y <= 6.401");
+    if (overlaps(s, out, 0.0))
+      throw sdk::invalid_argument(row + "places a stone at (" + num(s.x) + ", " + num(s.y) +
+                                  ") overlapping an earlier one");
+    out.push_back(s);
   }
-  return c;
+  return out;
+}
+
+PhysicsConfig CurlingConfig::physics() const {
+  PhysicsConfig p;
+  p.ice.friction = friction;
+  p.ice.mu = mu;
+  p.ice.curl_rate = curl ? curl_rate : 0.0;
+  p.restitution = restitution;
+  p.fixed_step = integrator == Integrator::fixed_step;
+  return p;
 }
 
 std::vector<Stone> random_stones(int count, sdk::Rng& rng) {
@@ -98,11 +89,15 @@ std::vector<Stone> random_stones(int count, sdk::Rng& rng) {
   return stones;
 }
 
-CurlingEnv::CurlingEnv(const CurlingConfig& config)
-    : config_(config), physics_(make_physics(config.backend, config.physics)) {}
+CurlingEnv::CurlingEnv(const CurlingConfig& config) : CurlingEnv(config, config.physics()) {}
+
+CurlingEnv::CurlingEnv(const CurlingConfig& config, const PhysicsConfig& physics)
+    : config_(config),
+      layout_((config.validate(), config.layout_stones())),
+      physics_(make_physics(config.backend, physics)) {}
 
 CurlingEnv::CurlingEnv(const sdk::Params& params, const sdk::Host&)
-    : CurlingEnv(CurlingConfig::from_params(params)) {}
+    : CurlingEnv(CurlingConfig::schema.read(params, "curling")) {}
 
 sdk::Space CurlingEnv::observation_space() const {
   return sdk::Space::box({max_observed_stones, 4}, {-1.0}, {1.0});
@@ -112,7 +107,7 @@ sdk::Space CurlingEnv::action_space() const { return sdk::Space::box(3, -1.0, 1.
 
 void CurlingEnv::reset(uint64_t seed, std::span<double> observation) {
   rng_.reseed(seed);
-  initial_ = config_.has_layout ? config_.layout : random_stones(config_.stones, rng_);
+  initial_ = config_.layout ? layout_ : random_stones(config_.stones, rng_);
   physics_->set_stones(initial_);
   path_.clear();
   thrown_yet_ = false;

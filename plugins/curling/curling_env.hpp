@@ -30,6 +30,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <rl/sdk.hpp>
 #include <string>
 #include <vector>
@@ -40,22 +41,93 @@
 namespace rl::curling {
 
 enum class Reward { rings, end, distance };
+enum class Integrator { fast, fixed_step };
 
+// The parameter names of each enum's values, in order; NULL-terminated.
+inline constexpr const char* kBackends[] = {"box2d", "ode", nullptr};
+inline constexpr const char* kFrictions[] = {"fcv1", "constant", nullptr};
+inline constexpr const char* kRewards[] = {"rings", "end", "distance", nullptr};
+inline constexpr const char* kIntegrators[] = {"fast", "fixed_step", nullptr};
+
+// The parameters of `curling`: each declared once, in `schema`.
 struct CurlingConfig {
-  Backend backend = Backend::box2d;
-  PhysicsConfig physics;
-  double noise_speed = 0.0076;
-  double noise_angle = 0.0018;
-  double v_min = 1.5, v_max = 4.0;
-  double angle_max = 0.06;
-  double omega_max = 1.5707963267948966;
-  int stones = 0;  // random stones at reset (when no layout)
-  bool has_layout = false;
-  std::vector<Stone> layout;  // explicit stones at reset
-  Reward reward = Reward::rings;
+  Backend backend;
+  Friction friction;
+  double mu;
+  bool curl;
+  double curl_rate;
+  double restitution;
+  double noise_speed;
+  double noise_angle;
+  double v_min, v_max;
+  double angle_max;
+  double omega_max;
+  int stones;                             // random stones at reset (when no layout)
+  std::optional<sdk::RealMatrix> layout;  // explicit stones at reset: [x, y, team] rows
+  Reward reward;
+  Integrator integrator;
 
-  // Reads and checks the plugin parameters (see plugin.cpp for the schema).
-  static CurlingConfig from_params(const sdk::Params& params);
+  static constexpr auto schema = sdk::schema<CurlingConfig>(
+      sdk::param("backend", &CurlingConfig::backend, Backend::box2d)
+          .choices(kBackends)
+          .doc("Physics engine for the stone-stone contacts: Box2D 2.4 or ODE 0.16."),
+      sdk::param("friction", &CurlingConfig::friction, Friction::fcv1)
+          .choices(kFrictions)
+          .doc("Ice law: the speed-dependent fcv1 deceleration, or constant Coulomb friction mu "
+               "g."),
+      sdk::param("mu", &CurlingConfig::mu, 0.0082)
+          .range(1e-4, 1.0)
+          .doc("Friction coefficient of the ice when friction = \"constant\"."),
+      sdk::param("curl", &CurlingConfig::curl, true).doc("Whether spinning stones curl."),
+      sdk::param("curl_rate", &CurlingConfig::curl_rate, 0.0082)
+          .range(0.0, 1.0)
+          .doc("k in the curl law: the direction turns at sign(spin) k v^-0.8 rad/s."),
+      sdk::param("restitution", &CurlingConfig::restitution, 1.0)
+          .range(0.0, 1.0)
+          .doc("Coefficient of restitution of stone-stone collisions."),
+      sdk::param("noise_speed", &CurlingConfig::noise_speed, 0.0076)
+          .range(0.0, 1.0)
+          .doc("Standard deviation of the Gaussian noise on the release speed, m/s."),
+      sdk::param("noise_angle", &CurlingConfig::noise_angle, 0.0018)
+          .range(0.0, 0.5)
+          .doc("Standard deviation of the Gaussian noise on the release angle, rad."),
+      sdk::param("v_min", &CurlingConfig::v_min, 1.5)
+          .range(0.1, 10.0)
+          .doc("Release speed for action speed = -1, m/s."),
+      sdk::param("v_max", &CurlingConfig::v_max, 4.0)
+          .range(0.1, 10.0)
+          .doc("Release speed for action speed = +1, m/s."),
+      sdk::param("angle_max", &CurlingConfig::angle_max, 0.06)
+          .range(0.0, 0.5)
+          .doc("Release angle for action angle = +1 (to the thrower's right), rad."),
+      sdk::param("omega_max", &CurlingConfig::omega_max, 1.5707963267948966)
+          .range(0.0, 20.0)
+          .doc("Spin for action spin = +1 (counter-clockwise seen from above), rad/s."),
+      sdk::param("stones", &CurlingConfig::stones, 0)
+          .range(0, 15)
+          .doc("Number of stones placed at random in and in front of the house at reset."),
+      sdk::param("layout", &CurlingConfig::layout)
+          .doc("Stones placed at reset instead of random ones: [[x, y, team], ...], team 0 the "
+               "thrower's, 1 the opponent's."),
+      sdk::param("reward", &CurlingConfig::reward, Reward::rings)
+          .choices(kRewards)
+          .doc("Reward: the thrown stone's ring score, the end score, or minus its distance to "
+               "the button."),
+      sdk::param("integrator", &CurlingConfig::integrator, Integrator::fast)
+          .choices(kIntegrators)
+          .doc("fast: free sliding integrated in long steps, the engine only near contacts; "
+               "fixed_step: the engine at 1 ms throughout (the reference)."));
+
+  // Checks each parameter against its row, then v_min < v_max and the
+  // layout (layout_stones); throws sdk::invalid_argument naming the parameter.
+  void validate() const;
+  // The stones of `layout` (none without one), each checked: team 0 or 1,
+  // in play, no overlap, at most 15, not together with `stones`.
+  std::vector<Stone> layout_stones() const;
+  // The physics backend's configuration: the ice law, restitution and
+  // integrator from the parameters, the engine's own settings at their
+  // defaults (physics.hpp).
+  PhysicsConfig physics() const;
 };
 
 inline constexpr size_t max_observed_stones = 15;
@@ -68,6 +140,9 @@ std::vector<Stone> random_stones(int count, sdk::Rng& rng);
 class CurlingEnv : public sdk::Env, public sdk::PngRender {
  public:
   explicit CurlingEnv(const CurlingConfig& config);
+  // With the physics backend configured apart from config.physics() (e.g. a
+  // shorter engine step, for the benchmark).
+  CurlingEnv(const CurlingConfig& config, const PhysicsConfig& physics);
   CurlingEnv(const sdk::Params& params, const sdk::Host& host);
 
   sdk::Space observation_space() const override;
@@ -89,6 +164,7 @@ class CurlingEnv : public sdk::Env, public sdk::PngRender {
   void observe(std::span<double> observation) const;
 
   CurlingConfig config_;
+  std::vector<Stone> layout_;  // config_.layout's stones
   std::unique_ptr<Physics> physics_;
   sdk::Rng rng_;
   std::vector<Stone> initial_;

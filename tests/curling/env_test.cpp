@@ -20,7 +20,7 @@ using namespace rl::curling;
 namespace {
 
 CurlingConfig quiet(Backend backend = Backend::box2d) {
-  CurlingConfig c;
+  CurlingConfig c = CurlingConfig::schema.defaults();
   c.backend = backend;
   c.noise_speed = c.noise_angle = 0.0;
   return c;
@@ -119,7 +119,7 @@ TEST_CASE("curling: constant-action draw scores 4 on both backends without noise
 
 TEST_CASE("curling: same seed gives the same episode, another seed another") {
   for (Backend backend : {Backend::box2d, Backend::ode}) {
-    CurlingConfig c;  // default noise
+    CurlingConfig c = CurlingConfig::schema.defaults();  // default noise
     c.backend = backend;
     c.stones = 8;
     CurlingEnv a(c), b(c);
@@ -173,16 +173,8 @@ TEST_CASE(
 
 TEST_CASE("curling: observation normalisation: button, corners of the range") {
   CurlingConfig c = quiet();
-  c.has_layout = true;
-  Stone a;
-  a.x = 0.0;
-  a.y = 0.0;
-  a.team = 1;
-  Stone b;
-  b.x = -1.0;
-  b.y = sheet::far_hog_y;
-  b.team = 0;
-  c.layout = {b, a};
+  // [x, y, team] rows: b = (-1, far hog line) of the thrower's team, a on the button.
+  c.layout = rl::sdk::RealMatrix{{-1.0, sheet::far_hog_y, 0.0, 0.0, 0.0, 1.0}, 3};
   CurlingEnv env(c);
   std::array<double, 60> obs{};
   env.reset(0, obs);
@@ -200,12 +192,7 @@ TEST_CASE("curling: rewards: rings, end and distance agree with the scoring of t
   for (Reward reward : {Reward::rings, Reward::end, Reward::distance}) {
     CurlingConfig c = quiet();
     c.reward = reward;
-    c.has_layout = true;
-    Stone guard;
-    guard.x = 0.4;
-    guard.y = -0.2;
-    guard.team = 1;
-    c.layout = {guard};
+    c.layout = rl::sdk::RealMatrix{{0.4, -0.2, 1.0}, 3};  // an opponent's guard
     CurlingEnv env(c);
     std::array<double, 60> obs{};
     env.reset(0, obs);
