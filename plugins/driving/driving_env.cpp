@@ -8,9 +8,9 @@
 namespace rl::driving {
 
 DrivingEnv::DrivingEnv(const sdk::Params& params, const sdk::Host&)
-    : DrivingEnv(read_driving_config(params)) {}
+    : DrivingEnv(DrivingConfig::schema.read(params, "driving")) {}
 
-DrivingEnv::DrivingEnv(const DrivingConfig& config) : config_(config), model_(config.vehicle) {
+DrivingEnv::DrivingEnv(const DrivingConfig& config) : config_(config), model_(config.vehicle()) {
   validate(config_);
 }
 
@@ -23,10 +23,10 @@ sdk::Space DrivingEnv::action_space() const { return sdk::Space::box(2, -1.0, 1.
 
 void DrivingEnv::reset(uint64_t seed, std::span<double> observation) {
   rng_.reseed(seed);
-  const double u_exp = config_.vehicle.u_exp;
+  const double u_exp = config_.u_exp;
   std::array<double, 5> s;
   if (config_.initial_state) {
-    s = *config_.initial_state;
+    std::copy_n(config_.initial_state->begin(), 5, s.begin());
   } else {
     // Clipped normal draws, in the observation's order. A lane narrower than
     // the defaults also narrows the clip, to 90% of its limit, so that every
@@ -52,17 +52,17 @@ void DrivingEnv::reset(uint64_t seed, std::span<double> observation) {
 }
 
 sdk::StepResult DrivingEnv::step(std::span<const double> action, std::span<double> observation) {
-  const auto& p = config_.vehicle;
+  const vehicle::VehicleParams& p = config_.vehicle();
   const double steer = action[0], accel = action[1];
   vehicle::Disturbance d;
   d.f_ramp = config_.ramp_mean + (config_.ramp_std > 0.0 ? config_.ramp_std * rng_.normal() : 0.0);
   d.a_noise = config_.accel_noise_mean +
               (config_.accel_noise_std > 0.0 ? config_.accel_noise_std * rng_.normal() : 0.0);
-  x_ = model_.step(x_, {steer * p.max_steer, accel * p.max_accel}, d, p.dt, config_.substeps);
+  x_ = model_.step(x_, {steer * p.max_steer(), accel * p.max_accel}, d, p.dt, config_.substeps);
   ++steps_;
   failed_ = left_lane();
   last_terms_ =
-      reward_terms(config_.reward, x_.d_rho, x_.psi, x_.u - p.u_exp, steer, accel, failed_);
+      reward_terms(config_.reward(), x_.d_rho, x_.psi, x_.u - p.u_exp, steer, accel, failed_);
   record(steer, accel);
   write_observation(observation);
   return {last_terms_.total(), failed_, false};
@@ -72,26 +72,26 @@ bool DrivingEnv::left_lane() const {
   // Written so that a NaN state counts as having left the lane.
   return !(std::abs(x_.d_rho) <= config_.max_lateral_error) ||
          !(std::abs(x_.psi) <= config_.max_heading_error) ||
-         !(std::abs(x_.u - config_.vehicle.u_exp) <= config_.max_speed_error);
+         !(std::abs(x_.u - config_.u_exp) <= config_.max_speed_error);
 }
 
 void DrivingEnv::write_observation(std::span<double> o) const {
   o[0] = x_.d_rho;
   o[1] = x_.psi;
-  o[2] = x_.u - config_.vehicle.u_exp;
+  o[2] = x_.u - config_.u_exp;
   o[3] = x_.v;
   o[4] = x_.omega;
 }
 
 void DrivingEnv::record(double steer, double accel) {
-  const double d_u = x_.u - config_.vehicle.u_exp;
+  const double d_u = x_.u - config_.u_exp;
   sum_abs_d_rho_ += std::abs(x_.d_rho);
   max_abs_d_rho_ = std::max(max_abs_d_rho_, std::abs(x_.d_rho));
   sum_abs_psi_ += std::abs(x_.psi);
   sum_abs_d_u_ += std::abs(d_u);
   if (trajectory_.size() < kMaxRecorded)
-    trajectory_.push_back({static_cast<double>(steps_) * config_.vehicle.dt, x_.d_rho, x_.psi,
-                           d_u, x_.theta, steer, accel});
+    trajectory_.push_back(
+        {static_cast<double>(steps_) * config_.dt, x_.d_rho, x_.psi, d_u, x_.theta, steer, accel});
 }
 
 void DrivingEnv::episode_metrics(std::vector<sdk::Metric>& out) const {
@@ -103,7 +103,7 @@ void DrivingEnv::episode_metrics(std::vector<sdk::Metric>& out) const {
   out.push_back({"failed", failed_ ? 1.0 : 0.0});
   out.push_back({"success", failed_ ? 0.0 : 1.0});
   // Arc length along the centre line: radius times the angle travelled.
-  out.push_back({"distance", config_.vehicle.radius * x_.theta});
+  out.push_back({"distance", config_.radius * x_.theta});
 }
 
 void DrivingEnv::save(sdk::ByteWriter& out) const {

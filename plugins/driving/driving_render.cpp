@@ -1,7 +1,5 @@
 #include "driving_render.hpp"
 
-#include "driving_env.hpp"
-
 #include <cairo.h>
 
 #include <algorithm>
@@ -11,6 +9,8 @@
 #include <memory>
 #include <numbers>
 #include <string>
+
+#include "driving_env.hpp"
 
 namespace rl::driving {
 
@@ -39,7 +39,7 @@ void label(cairo_t* cr, double x, double y, const char* text, double size = 13.0
 // and the path (rho cos theta, rho sin theta), counter-clockwise from (radius, 0).
 void draw_road(cairo_t* cr, const std::vector<Sample>& tr, const DrivingConfig& c, double x0,
                double y0, double size) {
-  const double r = c.vehicle.radius, w = c.max_lateral_error;
+  const double r = c.radius, w = c.max_lateral_error;
   const double scale = 0.5 * size * 0.92 / (r + w);
   const double cx = x0 + 0.5 * size, cy = y0 + 0.5 * size;
   const auto to_px = [&](double x, double y, double& px, double& py) {
@@ -72,21 +72,22 @@ void draw_road(cairo_t* cr, const std::vector<Sample>& tr, const DrivingConfig& 
     double px, py;
     const double rho = r + tr[i].d_rho;
     to_px(rho * std::cos(tr[i].theta), rho * std::sin(tr[i].theta), px, py);
-    if (i == 0) cairo_move_to(cr, px, py);
-    else cairo_line_to(cr, px, py);
+    if (i == 0)
+      cairo_move_to(cr, px, py);
+    else
+      cairo_line_to(cr, px, py);
   }
   cairo_stroke(cr);
   if (!tr.empty()) {
     double px, py;
     const auto& first = tr.front();
-    to_px((r + first.d_rho) * std::cos(first.theta), (r + first.d_rho) * std::sin(first.theta),
-          px, py);
+    to_px((r + first.d_rho) * std::cos(first.theta), (r + first.d_rho) * std::sin(first.theta), px,
+          py);
     cairo_set_source_rgb(cr, 0.1, 0.6, 0.1);
     cairo_arc(cr, px, py, 5, 0, 2 * kPi);
     cairo_fill(cr);
     const auto& last = tr.back();
-    to_px((r + last.d_rho) * std::cos(last.theta), (r + last.d_rho) * std::sin(last.theta), px,
-          py);
+    to_px((r + last.d_rho) * std::cos(last.theta), (r + last.d_rho) * std::sin(last.theta), px, py);
     cairo_set_source_rgb(cr, 0.1, 0.1, 0.7);
     cairo_arc(cr, px, py, 5, 0, 2 * kPi);
     cairo_fill(cr);
@@ -105,8 +106,8 @@ struct Series {
 };
 
 // One time plot with its y range, optional limit lines at +/- `limit`.
-void draw_plot(cairo_t* cr, const std::vector<Sample>& tr, double x0, double y0, double w,
-               double h, const char* title, double y_min, double y_max, double limit,
+void draw_plot(cairo_t* cr, const std::vector<Sample>& tr, double x0, double y0, double w, double h,
+               const char* title, double y_min, double y_max, double limit,
                const std::vector<Series>& series) {
   cairo_set_source_rgb(cr, 1, 1, 1);
   cairo_rectangle(cr, x0, y0, w, h);
@@ -142,8 +143,10 @@ void draw_plot(cairo_t* cr, const std::vector<Sample>& tr, double x0, double y0,
     cairo_set_line_width(cr, 1.5);
     const size_t first = s.from_first_step ? 1 : 0;
     for (size_t i = first; i < tr.size(); ++i) {
-      if (i == first) cairo_move_to(cr, px(tr[i].t), py(s.value(tr[i])));
-      else cairo_line_to(cr, px(tr[i].t), py(s.value(tr[i])));
+      if (i == first)
+        cairo_move_to(cr, px(tr[i].t), py(s.value(tr[i])));
+      else
+        cairo_line_to(cr, px(tr[i].t), py(s.value(tr[i])));
     }
     cairo_stroke(cr);
     cairo_rectangle(cr, legend_x, y0 + 8, 14, 4);
@@ -173,7 +176,8 @@ std::string draw_episode_png(const std::vector<Sample>& tr, const DrivingConfig&
   double y = 30;
   const double lat = c.max_lateral_error, head = c.max_heading_error * 180.0 / kPi;
   draw_plot(cr, tr, x0, y, w, h, "lateral error rho - radius (m), lane edges dashed", -1.1 * lat,
-            1.1 * lat, lat, {{"rho - radius", 0.85, 0.1, 0.1, [](const Sample& s) { return s.d_rho; }}});
+            1.1 * lat, lat,
+            {{"rho - radius", 0.85, 0.1, 0.1, [](const Sample& s) { return s.d_rho; }}});
   y += h + gap;
   draw_plot(cr, tr, x0, y, w, h, "heading error psi (deg)", -1.1 * head, 1.1 * head, head,
             {{"psi", 0.1, 0.4, 0.8, [](const Sample& s) { return s.psi * 180.0 / kPi; }}});
@@ -182,13 +186,13 @@ std::string draw_episode_png(const std::vector<Sample>& tr, const DrivingConfig&
   draw_plot(cr, tr, x0, y, w, h, "speed error u - u_exp (m/s)", -1.1 * spd, 1.1 * spd, spd,
             {{"u - u_exp", 0.2, 0.6, 0.2, [](const Sample& s) { return s.d_u; }}});
   y += h + gap;
-  draw_plot(cr, tr, x0, y, w, h, "actions (normalised)", -1.05, 1.05, 1.0,
-            {{"steer delta/max_steer", 0.6, 0.2, 0.6, [](const Sample& s) { return s.steer; }, true},
-             {"accel a_x/max_accel", 0.9, 0.5, 0.1, [](const Sample& s) { return s.accel; }, true}});
+  draw_plot(
+      cr, tr, x0, y, w, h, "actions (normalised)", -1.05, 1.05, 1.0,
+      {{"steer delta/max_steer", 0.6, 0.2, 0.6, [](const Sample& s) { return s.steer; }, true},
+       {"accel a_x/max_accel", 0.9, 0.5, 0.1, [](const Sample& s) { return s.accel; }, true}});
 
   std::string png;
-  if (cairo_surface_write_to_png_stream(surface.get(), &append_bytes, &png) !=
-      CAIRO_STATUS_SUCCESS)
+  if (cairo_surface_write_to_png_stream(surface.get(), &append_bytes, &png) != CAIRO_STATUS_SUCCESS)
     throw sdk::Error(RL_STATUS_INTERNAL, "driving: cairo could not encode the PNG");
   return png;
 }

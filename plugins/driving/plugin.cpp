@@ -3,16 +3,10 @@
 
 namespace {
 
-constexpr rl_plugin_descriptor_t kDriving = {
-    RL_ABI_VERSION_INIT,
-    "driving",
-    "Lane keeping on a circular road",
-    "1.0.0",
-    RL_PLUGIN_ENVIRONMENT,
+const auto kDriving = rl::sdk::env_descriptor<rl::driving::DrivingConfig::schema>(
+    "driving", "Lane keeping on a circular road", "1.0.0",
     "A bicycle-model car with Fiala tyres keeps its lane on a circular road at the expected "
-    "speed, under road-ramp and acceleration disturbances.",
-    rl::driving::kDrivingSpecs.data(),
-    rl::driving::kDrivingSpecs.size()};
+    "speed, under road-ramp and acceleration disturbances.");
 
 }  // namespace
 

@@ -1,17 +1,29 @@
 #include "lqr_agent.hpp"
 
 #include <Eigen/Eigenvalues>
-
 #include <string>
 
 namespace rl::lqr {
 
 namespace {
 
+// A weight as parameter messages write it: [a, b] or [[a, b], [c, d]].
+std::string text_of(const sdk::RealMatrix& m) {
+  std::string out = "[";
+  const size_t columns = m.columns > 0 ? m.columns : m.values.size();
+  for (size_t i = 0; i < m.values.size(); ++i) {
+    if (i > 0) out += ", ";
+    if (m.columns > 0 && i % columns == 0) out += "[";
+    out += sdk::format_number(m.values[i]);
+    if (m.columns > 0 && i % columns == columns - 1) out += "]";
+  }
+  return out + "]";
+}
+
 // A weight matrix from a list: n numbers (the diagonal) or an n x n matrix.
-Eigen::MatrixXd read_matrix(const sdk::Params& params, const char* name, int n) {
-  const auto values = params.reals(name);
-  const size_t columns = params.columns(name);
+Eigen::MatrixXd matrix_of(const sdk::RealMatrix& weight, const char* name, int n) {
+  const auto& values = weight.values;
+  const size_t columns = weight.columns;
   Eigen::MatrixXd m = Eigen::MatrixXd::Zero(n, n);
   const auto nn = static_cast<size_t>(n);
   if (values.size() == nn && columns != nn) {
@@ -20,13 +32,12 @@ Eigen::MatrixXd read_matrix(const sdk::Params& params, const char* name, int n) 
     for (int i = 0; i < n; ++i)
       for (int j = 0; j < n; ++j) m(i, j) = values[static_cast<size_t>(i * n + j)];
   } else {
-    throw sdk::invalid_argument(std::string(name) + " has " + std::to_string(values.size()) +
-                                " numbers; it needs " + std::to_string(n) +
-                                " (the diagonal) or a " + std::to_string(n) + "x" +
-                                std::to_string(n) + " matrix");
+    sdk::bad_param("lqr", name, text_of(weight),
+                   "give " + std::to_string(n) + " numbers (the diagonal) or a " +
+                       std::to_string(n) + "x" + std::to_string(n) + " matrix");
   }
   if (!m.isApprox(m.transpose(), 1e-12))
-    throw sdk::invalid_argument(std::string(name) + " must be a symmetric matrix");
+    sdk::bad_param("lqr", name, text_of(weight), "must be a symmetric matrix");
   return m;
 }
 
@@ -36,17 +47,19 @@ double smallest_eigenvalue(const Eigen::MatrixXd& m) {
 
 }  // namespace
 
-LqrWeights read_weights(const sdk::Params& params) {
+LqrWeights weights_of(const Config& config) {
   LqrWeights w;
-  w.q = read_matrix(params, "q", 5);
-  w.r = read_matrix(params, "r", 2);
+  w.q = matrix_of(config.q, "q", 5);
+  w.r = matrix_of(config.r, "r", 2);
   const double q_min = smallest_eigenvalue(w.q), r_min = smallest_eigenvalue(w.r);
   if (q_min < -1e-12)
-    throw sdk::invalid_argument("q must be positive semi-definite; its smallest eigenvalue is " +
-                                std::to_string(q_min));
+    sdk::bad_param(
+        "lqr", "q", text_of(config.q),
+        "must be positive semi-definite; its smallest eigenvalue is " + sdk::format_number(q_min));
   if (!(r_min > 0.0))
-    throw sdk::invalid_argument("r must be positive definite; its smallest eigenvalue is " +
-                                std::to_string(r_min));
+    sdk::bad_param(
+        "lqr", "r", text_of(config.r),
+        "must be positive definite; its smallest eigenvalue is " + sdk::format_number(r_min));
   return w;
 }
 
@@ -59,8 +72,9 @@ void check_spaces(const sdk::Space& observation, const sdk::Space& action) {
         "[rho - radius, psi, u - u_exp, v, omega]; got a space of " +
         std::to_string(observation.size()));
   if (!action.is_box() || action.size() != 2)
-    throw sdk::invalid_argument("lqr needs a box action of 2 numbers (steer, accel); got a space of " +
-                                std::to_string(action.size()));
+    throw sdk::invalid_argument(
+        "lqr needs a box action of 2 numbers (steer, accel); got a space of " +
+        std::to_string(action.size()));
   for (size_t i = 0; i < 2; ++i)
     if (action.low()[i] != -1.0 || action.high()[i] != 1.0)
       throw sdk::invalid_argument("lqr needs the action box [-1, 1]^2 of the driving environment");
@@ -69,7 +83,9 @@ void check_spaces(const sdk::Space& observation, const sdk::Space& action) {
 LqrController make_controller(const sdk::Params& params, const sdk::Space& observation,
                               const sdk::Space& action) {
   check_spaces(observation, action);
-  return LqrController(vehicle::read_vehicle_params(params), read_weights(params));
+  const Config config = Config::schema.read(params, "lqr");
+  vehicle::validate(config, "lqr");
+  return LqrController(config.vehicle(), weights_of(config));
 }
 
 }  // namespace

@@ -1,16 +1,17 @@
 // The `lqr` agent: the classical baseline for the `driving` environment.
 #pragma once
 
-#include "lqr_controller.hpp"
-
 #include <rl/sdk.hpp>
+
+#include "lqr_config.hpp"
+#include "lqr_controller.hpp"
 
 namespace rl::lqr {
 
-// Reads `q` (5 numbers: the diagonal, or a 5x5 matrix) and `r` (2 numbers or a
-// 2x2 matrix); throws rl::sdk::invalid_argument for a wrong shape, an
-// asymmetric or indefinite Q, or an R that is not positive definite.
-LqrWeights read_weights(const sdk::Params& params);
+// Q and R from `q` (5 numbers: the diagonal, or a 5x5 matrix) and `r` (2
+// numbers or a 2x2 matrix); throws rl::sdk::invalid_argument for a wrong
+// shape, an asymmetric or indefinite Q, or an R that is not positive definite.
+LqrWeights weights_of(const Config& config);
 
 class LqrAgent : public sdk::Agent {
  public:

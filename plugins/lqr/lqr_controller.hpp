@@ -7,13 +7,11 @@
 // normalised action (delta / max_steer, a_x / max_accel).
 #pragma once
 
-#include <vehicle/linearise.hpp>
-#include <vehicle/vehicle_params.hpp>
-
 #include <Eigen/Core>
-
 #include <array>
 #include <span>
+#include <vehicle/linearise.hpp>
+#include <vehicle/vehicle_params.hpp>
 
 namespace rl::lqr {
 
@@ -21,13 +19,6 @@ struct LqrWeights {
   Eigen::Matrix<double, 5, 5> q;  // on z - z_ss
   Eigen::Matrix2d r;              // on the normalised w - w_ss
 };
-
-// Defaults from the reward's weights, q = (c_rho, c_psi, c_u, 0, q_omega) and
-// r = (c_delta, c_a) on the normalised actions, plus q_omega = 1 on the yaw
-// rate: the reward has no yaw term, and without one the controller spins the
-// car from about 5 in 10,000 random starts that head steeply inward (full
-// lock, both axles saturated); with it, none.
-LqrWeights default_weights();
 
 class LqrController {
  public:

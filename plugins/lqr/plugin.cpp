@@ -1,20 +1,12 @@
 // Exports the `lqr` agent.
 #include "lqr_agent.hpp"
 
-#include "lqr_specs.hpp"
-
 namespace {
 
-constexpr rl_plugin_descriptor_t kLqr = {
-    RL_ABI_VERSION_INIT,
-    "lqr",
-    "LQR lane keeping",
-    "1.0.0",
-    RL_PLUGIN_AGENT,
+const auto kLqr = rl::sdk::agent_descriptor<rl::lqr::Config::schema>(
+    "lqr", "LQR lane keeping", "1.0.0",
     "Discrete-time LQR around steady-state cornering for the driving environment (takes the "
-    "same vehicle parameters).",
-    rl::lqr::kLqrSpecs.data(),
-    rl::lqr::kLqrSpecs.size()};
+    "same vehicle parameters).");
 
 }  // namespace
 

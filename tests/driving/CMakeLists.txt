@@ -5,3 +5,5 @@ rl_add_test(test_driving_env SOURCES driving_env_test.cpp LIBRARIES rl_driving_c
 rl_add_test(test_lqr SOURCES riccati_test.cpp lqr_test.cpp LIBRARIES rl_lqr_core rl_driving_core)
 rl_add_test(test_driving_abi SOURCES abi_test.cpp LIBRARIES rl::plugin_api ${CMAKE_DL_LIBS}
             DEPENDS rl_driving rl_lqr)
+rl_add_test(test_driving_schema SOURCES schema_test.cpp
+            LIBRARIES rl_driving_core rl_lqr_core rl::test_support DEPENDS rl_driving rl_lqr)

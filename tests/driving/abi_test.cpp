@@ -2,18 +2,16 @@
 // symbol, the factory, descriptors with a shared vehicle schema, create with
 // parameters, call order, errors as values, determinism, extensions, and a
 // whole LQR episode driven through the function pointers.
-#include "c_params.hpp"
-
+#include <dlfcn.h>
 #include <rl/plugin.h>
 
 #include <catch2/catch.hpp>
-
-#include <dlfcn.h>
-
 #include <cmath>
 #include <cstring>
 #include <string>
 #include <vector>
+
+#include "c_params.hpp"
 
 namespace {
 
@@ -25,7 +23,8 @@ struct Library {
     const std::string path = std::string(RL_PLUGIN_DIR) + "/" + file;
     handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
     if (handle == nullptr) FAIL(dlerror());
-    const auto* entry = static_cast<const rl_plugin_entry_t*>(dlsym(handle, RL_PLUGIN_ENTRY_SYMBOL));
+    const auto* entry =
+        static_cast<const rl_plugin_entry_t*>(dlsym(handle, RL_PLUGIN_ENTRY_SYMBOL));
     REQUIRE(entry != nullptr);
     REQUIRE(entry->abi_version.major == RL_ABI_VERSION_MAJOR);
     factory = static_cast<const rl_plugin_factory_t*>(entry->get_factory(RL_PLUGIN_FACTORY_ID));
@@ -120,13 +119,13 @@ TEST_CASE("driving through the ABI: spaces, call order, bad input, determinism, 
   REQUIRE(env->episode_metrics(env, metrics.data(), count, &count, &err) == RL_STATUS_OK);
   REQUIRE(std::string(metrics[5].name) == "success");
 
-  const auto* png = static_cast<const rl_env_render_png_t*>(
-      env->get_extension(env, RL_EXT_ENV_RENDER_PNG));
+  const auto* png =
+      static_cast<const rl_env_render_png_t*>(env->get_extension(env, RL_EXT_ENV_RENDER_PNG));
   REQUIRE(png != nullptr);
   std::string bytes;
   const rl_ostream_t out{&bytes, [](const rl_ostream_t* s, const void* data, uint64_t size) {
-                           static_cast<std::string*>(s->ctx)->append(
-                               static_cast<const char*>(data), size);
+                           static_cast<std::string*>(s->ctx)->append(static_cast<const char*>(data),
+                                                                     size);
                            return static_cast<int64_t>(size);
                          }};
   REQUIRE(png->render(env, &out, &err) == RL_STATUS_OK);
@@ -154,7 +153,7 @@ TEST_CASE("driving and lqr through the ABI: bad parameters are errors with a mes
   rl_agent_t* agent = nullptr;
   REQUIRE(lqr.factory->create_agent(lqr.factory, "lqr", agent_params.get(), &obs, &act, nullptr, 1,
                                     &agent, &err) == RL_STATUS_INVALID_ARGUMENT);
-  REQUIRE(std::string(err.message).find("r has 1") != std::string::npos);
+  REQUIRE(std::string(err.message).find("'r' = [1]") != std::string::npos);
 }
 
 TEST_CASE("lqr drives the driving env through the ABI for 400 steps without leaving the lane") {

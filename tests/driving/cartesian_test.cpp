@@ -1,14 +1,11 @@
 // The curvilinear state agrees with a Cartesian (X, Y, heading) integration of
 // the same body run beside it.
-#include <vehicle/bicycle_model.hpp>
-#include <vehicle/steady_state.hpp>
-
-#include <rl/sdk/random.hpp>
-
 #include <catch2/catch.hpp>
-
 #include <cmath>
 #include <numbers>
+#include <rl/sdk/random.hpp>
+#include <vehicle/bicycle_model.hpp>
+#include <vehicle/steady_state.hpp>
 
 using namespace rl::vehicle;
 
@@ -55,7 +52,7 @@ double wrap(double angle) { return std::remainder(angle, 2.0 * std::numbers::pi)
 }  // namespace
 
 TEST_CASE("Curvilinear and Cartesian integrations of the same drive agree") {
-  const VehicleParams p;
+  const VehicleParams p = kVehicleSchema.defaults();
   const BicycleModel model(p);
   const SteadyState ss = solve_steady_state(p);
   rl::sdk::Rng rng(11);

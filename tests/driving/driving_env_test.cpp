@@ -1,32 +1,25 @@
 // The `driving` environment class: reward, termination, reset, determinism,
 // metrics, parameters and the picture.
-#include "c_params.hpp"
 #include "driving_env.hpp"
 
-#include <vehicle/steady_state.hpp>
-
 #include <catch2/catch.hpp>
-
 #include <cmath>
 #include <cstring>
 #include <fstream>
 #include <map>
 #include <numbers>
 #include <string>
+#include <vehicle/steady_state.hpp>
+
+#include "c_params.hpp"
 
 using rl::driving::DrivingConfig;
 using rl::driving::DrivingEnv;
 
 namespace {
 
-constexpr rl_plugin_descriptor_t kSchema = {RL_ABI_VERSION_INIT,
-                                            "driving",
-                                            "driving",
-                                            "test",
-                                            RL_PLUGIN_ENVIRONMENT,
-                                            "",
-                                            rl::driving::kDrivingSpecs.data(),
-                                            rl::driving::kDrivingSpecs.size()};
+const rl_plugin_descriptor_t kSchema =
+    rl::sdk::env_descriptor<DrivingConfig::schema>("driving", "driving", "test", "");
 
 DrivingEnv make(rl::test::CParams& params) {
   return DrivingEnv(rl::sdk::Params(params.get()), rl::sdk::Host(nullptr));
@@ -40,9 +33,7 @@ std::map<std::string, double> metrics(const DrivingEnv& env) {
   return m;
 }
 
-double radius_times_theta(const DrivingEnv& env) {
-  return env.config().vehicle.radius * env.state().theta;
-}
+double radius_times_theta(const DrivingEnv& env) { return env.config().radius * env.state().theta; }
 
 }  // namespace
 
@@ -50,13 +41,13 @@ TEST_CASE("driving: the schema's defaults give the issue's configuration") {
   rl::test::CParams params(kSchema);
   const DrivingEnv env = make(params);
   const DrivingConfig& c = env.config();
-  REQUIRE(c.vehicle.radius == 100.0);
-  REQUIRE(c.vehicle.u_exp == 15.0);
-  REQUIRE(c.vehicle.max_steer == Approx(20.0 * std::numbers::pi / 180.0));
+  REQUIRE(c.radius == 100.0);
+  REQUIRE(c.u_exp == 15.0);
+  REQUIRE(c.max_steer() == Approx(20.0 * std::numbers::pi / 180.0));
   REQUIRE(c.substeps == 4);
-  REQUIRE(c.reward.c_rho == Approx(2.0 / 1.5).epsilon(1e-15));
-  REQUIRE(c.reward.c_psi == Approx(0.25 / (0.35 * 0.35)).epsilon(1e-15));
-  REQUIRE(c.reward.c_u == 0.625);
+  REQUIRE(c.c_rho == Approx(2.0 / 1.5).epsilon(1e-15));
+  REQUIRE(c.c_psi == Approx(0.25 / (0.35 * 0.35)).epsilon(1e-15));
+  REQUIRE(c.c_u == 0.625);
   REQUIRE(c.max_heading_error == Approx(std::numbers::pi / 3).epsilon(1e-15));
   REQUIRE(c.ramp_std == 200.0);
   REQUIRE(c.accel_noise_std == 0.05);
@@ -72,20 +63,22 @@ TEST_CASE("driving: the reward's terms add up exactly") {
   double obs[5];
   env.reset(3, obs);
   rl::sdk::Rng rng(4);
-  const auto& w = env.config().reward;
+  const auto& w = env.config().reward();
   for (int k = 0; k < 100; ++k) {
     const double action[2] = {rng.uniform(-0.2, 0.4), rng.uniform(-1, 1)};
     const auto result = env.step(action, obs);
     const auto& t = env.last_reward_terms();
-    REQUIRE(result.reward == t.alive - t.lateral - t.heading - t.speed - t.steer - t.accel - t.fail);
+    REQUIRE(result.reward ==
+            t.alive - t.lateral - t.heading - t.speed - t.steer - t.accel - t.fail);
     REQUIRE(t.alive == w.c0);
     REQUIRE(t.lateral == w.c_rho * std::abs(obs[0]));
     REQUIRE(t.heading == w.c_psi * obs[1] * obs[1]);
     REQUIRE(t.speed == w.c_u * std::abs(obs[2]));
     // c_delta / max_steer^2 on delta^2 is c_delta on the normalised steer.
-    const double delta = action[0] * env.config().vehicle.max_steer;
-    REQUIRE(t.steer == Approx(w.c_delta / std::pow(env.config().vehicle.max_steer, 2) * delta * delta)
-                           .epsilon(1e-14));
+    const double delta = action[0] * env.config().max_steer();
+    REQUIRE(
+        t.steer ==
+        Approx(w.c_delta / std::pow(env.config().max_steer(), 2) * delta * delta).epsilon(1e-14));
     REQUIRE(t.accel == w.c_a * action[1] * action[1]);
     REQUIRE(t.fail == 0.0);
     if (result.terminated) break;
@@ -126,8 +119,8 @@ TEST_CASE("driving: leaving the lane terminates with the -100 term") {
     DrivingEnv env = make(params);
     double obs[5];
     env.reset(1, obs);
-    const double ss_steer = rl::vehicle::solve_steady_state(env.config().vehicle).input.delta /
-                            env.config().vehicle.max_steer;
+    const double ss_steer = rl::vehicle::solve_steady_state(env.config().vehicle()).input.delta /
+                            env.config().max_steer();
     const double flat_out[2] = {ss_steer, 1.0};
     rl::sdk::StepResult r;
     int steps = 0;
@@ -202,9 +195,9 @@ TEST_CASE("driving: episode metrics over the states visited") {
   double obs[5];
   env.reset(9, obs);
   // Hold the steady-state steer: the car stays in the lane for these 2.5 s.
-  const auto& vehicle = env.config().vehicle;
-  const double action[2] = {rl::vehicle::solve_steady_state(vehicle).input.delta / vehicle.max_steer,
-                            0.0};
+  const auto& vehicle = env.config().vehicle();
+  const double action[2] = {
+      rl::vehicle::solve_steady_state(vehicle).input.delta / vehicle.max_steer(), 0.0};
   double sum_rho = std::abs(obs[0]), max_rho = std::abs(obs[0]), sum_psi = std::abs(obs[1]),
          sum_u = std::abs(obs[2]);
   int steps = 0;
@@ -218,9 +211,13 @@ TEST_CASE("driving: episode metrics over the states visited") {
   REQUIRE(steps == 50);
   std::vector<rl::sdk::Metric> out;
   env.episode_metrics(out);
-  const std::vector<std::string> names = {"mean_abs_lateral_error", "max_abs_lateral_error",
-                                          "mean_abs_heading_error", "mean_abs_speed_error",
-                                          "failed", "success", "distance"};
+  const std::vector<std::string> names = {"mean_abs_lateral_error",
+                                          "max_abs_lateral_error",
+                                          "mean_abs_heading_error",
+                                          "mean_abs_speed_error",
+                                          "failed",
+                                          "success",
+                                          "distance"};
   REQUIRE(out.size() == names.size());
   for (size_t i = 0; i < names.size(); ++i) REQUIRE(out[i].name == names[i]);
   const auto m = metrics(env);
@@ -304,8 +301,8 @@ TEST_CASE("driving: a saved episode resumes exactly") {
   for (int k = 0; k < 30; ++k) a.step(action, oa);
   std::string bytes;
   const rl_ostream_t out{&bytes, [](const rl_ostream_t* s, const void* data, uint64_t size) {
-                           static_cast<std::string*>(s->ctx)->append(
-                               static_cast<const char*>(data), size);
+                           static_cast<std::string*>(s->ctx)->append(static_cast<const char*>(data),
+                                                                     size);
                            return static_cast<int64_t>(size);
                          }};
   rl::sdk::ByteWriter writer(&out);

@@ -1,13 +1,10 @@
 // The Fiala tyre: linear at small slip, saturated beyond alpha_max, odd,
 // continuous; and the combined-slip friction.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <rl/sdk/random.hpp>
 #include <vehicle/bicycle_model.hpp>
 #include <vehicle/fiala.hpp>
-
-#include <rl/sdk/random.hpp>
-
-#include <catch2/catch.hpp>
-
-#include <cmath>
 
 using namespace rl::vehicle;
 
@@ -63,23 +60,22 @@ TEST_CASE("Fiala: continuous at alpha_max, with zero slope there") {
   REQUIRE(fiala_force(kC, kFriction, alpha_max) == Approx(-kFriction).epsilon(1e-12));
   // The cubic meets the plateau tangentially.
   const double d = 1e-4;
-  const double slope = (fiala_force(kC, kFriction, alpha_max) -
-                        fiala_force(kC, kFriction, alpha_max - d)) / d;
+  const double slope =
+      (fiala_force(kC, kFriction, alpha_max) - fiala_force(kC, kFriction, alpha_max - d)) / d;
   REQUIRE(std::abs(slope) < 1e-3 * kC);
 }
 
-TEST_CASE("Fiala: no friction, no force") {
-  REQUIRE(fiala_force(kC, 0.0, 0.1) == 0.0);
-}
+TEST_CASE("Fiala: no friction, no force") { REQUIRE(fiala_force(kC, 0.0, 0.1) == 0.0); }
 
 TEST_CASE("Combined slip: available friction sqrt((mu F_Z)^2 - F_X^2)") {
   REQUIRE(available_friction(1.0, 8000.0, 0.0) == 8000.0);
-  REQUIRE(available_friction(0.8, 8000.0, 3840.0) == Approx(std::sqrt(6400.0 * 6400.0 - 3840.0 * 3840.0)));
+  REQUIRE(available_friction(0.8, 8000.0, 3840.0) ==
+          Approx(std::sqrt(6400.0 * 6400.0 - 3840.0 * 3840.0)));
   REQUIRE(available_friction(1.0, 8000.0, 8000.0) == 0.0);
   REQUIRE(available_friction(1.0, 8000.0, -9000.0) == 0.0);
 
   // The model uses each axle's share of m a_x by static load.
-  VehicleParams p;
+  VehicleParams p = kVehicleSchema.defaults();
   const BicycleModel model(p);
   const auto held = model.hold({0.0, 1.0}, {});
   const double f_z1 = p.f_z1(), f_x1 = p.m * 1.0 * p.b / (p.a + p.b);
@@ -89,7 +85,7 @@ TEST_CASE("Combined slip: available friction sqrt((mu F_Z)^2 - F_X^2)") {
 }
 
 TEST_CASE("Bicycle model: the front slip via tan(atan(z) - delta) agrees with atan") {
-  const VehicleParams p;
+  const VehicleParams p = kVehicleSchema.defaults();
   const BicycleModel model(p);
   rl::sdk::Rng rng(5);
   for (int i = 0; i < 1000; ++i) {

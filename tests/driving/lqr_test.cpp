@@ -1,36 +1,20 @@
 // The `lqr` agent: its gain, its parameters, and the disturbed-lane baseline
 // the scenario scenarios/driving/lqr_disturbed.toml runs through the host.
+#include <Eigen/Eigenvalues>
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <map>
+
 #include "c_params.hpp"
 #include "driving_env.hpp"
 #include "lqr_agent.hpp"
 
-#include "lqr_specs.hpp"
-
-#include <Eigen/Eigenvalues>
-
-#include <catch2/catch.hpp>
-
-#include <cmath>
-#include <map>
-
 namespace {
 
-constexpr rl_plugin_descriptor_t kLqrSchema = {RL_ABI_VERSION_INIT,
-                                               "lqr",
-                                               "lqr",
-                                               "test",
-                                               RL_PLUGIN_AGENT,
-                                               "",
-                                               rl::lqr::kLqrSpecs.data(),
-                                               rl::lqr::kLqrSpecs.size()};
-constexpr rl_plugin_descriptor_t kEnvSchema = {RL_ABI_VERSION_INIT,
-                                               "driving",
-                                               "driving",
-                                               "test",
-                                               RL_PLUGIN_ENVIRONMENT,
-                                               "",
-                                               rl::driving::kDrivingSpecs.data(),
-                                               rl::driving::kDrivingSpecs.size()};
+const rl_plugin_descriptor_t kLqrSchema =
+    rl::sdk::agent_descriptor<rl::lqr::Config::schema>("lqr", "lqr", "test", "");
+const rl_plugin_descriptor_t kEnvSchema =
+    rl::sdk::env_descriptor<rl::driving::DrivingConfig::schema>("driving", "driving", "test", "");
 
 // The host's seeds (docs/conventions.md, "Seeds"): episode k of the eval
 // phase of run seed S resets with derive(S, "eval", k).
@@ -64,7 +48,7 @@ TEST_CASE("lqr: the closed loop of the linearised car is stable, P solves the DA
   const auto& c = agent.controller();
   const auto& a = c.discrete_model().a;
   const auto& b = c.discrete_model().b;
-  const auto w = rl::lqr::default_weights();
+  const auto w = rl::lqr::weights_of(rl::lqr::Config::schema.defaults());
   const auto& p = c.riccati_p();
   const Eigen::Matrix<double, 5, 5> residual =
       w.q + a.transpose() * p * a -
@@ -97,17 +81,21 @@ TEST_CASE("lqr: bad weights and spaces are refused by name") {
   {
     rl::test::CParams params(kLqrSchema);
     params.set_reals("q", {1, 1, 1});
-    REQUIRE_THROWS_WITH(make_agent(params), Catch::Contains("q has 3"));
+    REQUIRE_THROWS_WITH(make_agent(params),
+                        Catch::Contains("'q' = [1, 1, 1]") && Catch::Contains("5x5"));
   }
   {
     rl::test::CParams params(kLqrSchema);
     params.set_reals("r", {1.0, 0.0});
-    REQUIRE_THROWS_WITH(make_agent(params), Catch::Contains("r must be positive definite"));
+    REQUIRE_THROWS_WITH(make_agent(params),
+                        Catch::Contains("'r'") && Catch::Contains("must be positive definite"));
   }
   {
     rl::test::CParams params(kLqrSchema);
-    params.set_reals("q", {1, 0, 0, 0, 0, 0, -1, 0, 0, 0, 0, 0, 1, 0, 0, 0, 0, 0, 1, 0, 0, 0, 0, 0, 1}, 5);
-    REQUIRE_THROWS_WITH(make_agent(params), Catch::Contains("q must be positive semi-definite"));
+    params.set_reals(
+        "q", {1, 0, 0, 0, 0, 0, -1, 0, 0, 0, 0, 0, 1, 0, 0, 0, 0, 0, 1, 0, 0, 0, 0, 0, 1}, 5);
+    REQUIRE_THROWS_WITH(make_agent(params), Catch::Contains("'q'") &&
+                                                Catch::Contains("must be positive semi-definite"));
   }
   {
     rl::test::CParams params(kLqrSchema);
@@ -167,8 +155,9 @@ double best_open_loop_peak(const std::array<double, 5>& start) {
   params.set_real("ramp_std", 0.0).set_real("accel_noise_std", 0.0);
   params.set_real("max_lateral_error", 99.0);  // measure past the edge
   rl::driving::DrivingEnv env(rl::sdk::Params(params.get()), rl::sdk::Host(nullptr));
-  const auto& vehicle = env.config().vehicle;
-  const double steer_ss = rl::vehicle::solve_steady_state(vehicle).input.delta / vehicle.max_steer;
+  const auto& vehicle = env.config().vehicle();
+  const double steer_ss =
+      rl::vehicle::solve_steady_state(vehicle).input.delta / vehicle.max_steer();
   const double toward_centre = start[0] > 0 ? 1.0 : -1.0;
   double best = INFINITY;
   for (int i = 0; i <= 25; ++i)
@@ -256,8 +245,8 @@ TEST_CASE("lqr: its rare failures come only from starts at the physical limit") 
     ++failures;
     const double peak = best_open_loop_peak(e.start);
     INFO("failed start [" << e.start[0] << ", " << e.start[1] << ", " << e.start[2] << ", "
-                          << e.start[3] << ", " << e.start[4] << "], best open-loop peak "
-                          << peak << " m");
+                          << e.start[3] << ", " << e.start[4] << "], best open-loop peak " << peak
+                          << " m");
     CHECK(e.start[1] < -0.35);
     CHECK(peak > 4.5);
   }

@@ -1,17 +1,14 @@
 // Steady-state cornering and the linearisation around it.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <rl/sdk/error.hpp>
 #include <vehicle/linearise.hpp>
 #include <vehicle/steady_state.hpp>
-
-#include <rl/sdk/error.hpp>
-
-#include <catch2/catch.hpp>
-
-#include <cmath>
 
 using namespace rl::vehicle;
 
 TEST_CASE("Steady state: every derivative but theta' vanishes and omega follows the road") {
-  const VehicleParams p;
+  const VehicleParams p = kVehicleSchema.defaults();
   const SteadyState ss = solve_steady_state(p);
   const BicycleModel model(p);
   const State dx = model.derivative(ss.x, model.hold(ss.input, {}));
@@ -21,8 +18,8 @@ TEST_CASE("Steady state: every derivative but theta' vanishes and omega follows 
   CHECK(std::abs(dx.v) < 1e-9);
   CHECK(std::abs(dx.omega) < 1e-9);
   const double rho = p.radius + ss.x.d_rho;
-  REQUIRE(ss.x.omega == Approx((ss.x.u * std::cos(ss.x.psi) - ss.x.v * std::sin(ss.x.psi)) / rho)
-                            .epsilon(1e-14));
+  REQUIRE(ss.x.omega ==
+          Approx((ss.x.u * std::cos(ss.x.psi) - ss.x.v * std::sin(ss.x.psi)) / rho).epsilon(1e-14));
   REQUIRE(ss.x.u == p.u_exp);
   REQUIRE(ss.x.d_rho == 0.0);
 }
@@ -31,7 +28,7 @@ TEST_CASE("Steady state: close to the linear-tyre understeer formula") {
   // delta = L/R + K_us a_y with K_us = m/L (b/C_1 - a/C_2) for linear tyres
   // (Gillespie, Fundamentals of Vehicle Dynamics, eq. 6-15); Fiala at this
   // small slip is within a few per cent of linear.
-  const VehicleParams p;
+  const VehicleParams p = kVehicleSchema.defaults();
   const SteadyState ss = solve_steady_state(p);
   const double l = p.a + p.b, a_y = p.u_exp * p.u_exp / p.radius;
   const double k_us = p.m / l * (p.b / p.c_1 - p.a / p.c_2);
@@ -42,7 +39,7 @@ TEST_CASE("Steady state: close to the linear-tyre understeer formula") {
 }
 
 TEST_CASE("Steady state: started there, noise off, steer held, it stays for 20 s") {
-  const VehicleParams p;
+  const VehicleParams p = kVehicleSchema.defaults();
   const SteadyState ss = solve_steady_state(p);
   const BicycleModel model(p);
   State x = ss.x;
@@ -52,8 +49,7 @@ TEST_CASE("Steady state: started there, noise off, steer held, it stays for 20 s
     x = model.step(x, ss.input, {}, p.dt, 4);
     max_drift_rho = std::max(max_drift_rho, std::abs(x.d_rho - ss.x.d_rho));
     max_drift_psi = std::max(max_drift_psi, std::abs(x.psi - ss.x.psi));
-    const double road_rate =
-        (x.u * std::cos(x.psi) - x.v * std::sin(x.psi)) / (p.radius + x.d_rho);
+    const double road_rate = (x.u * std::cos(x.psi) - x.v * std::sin(x.psi)) / (p.radius + x.d_rho);
     max_omega_gap = std::max(max_omega_gap, std::abs(x.omega - road_rate));
   }
   INFO("drift over 20 s: rho " << max_drift_rho << " m, psi " << max_drift_psi << " rad");
@@ -65,16 +61,16 @@ TEST_CASE("Steady state: started there, noise off, steer held, it stays for 20 s
 }
 
 TEST_CASE("Steady state: impossible corners are reported by parameter") {
-  VehicleParams p;
+  VehicleParams p = kVehicleSchema.defaults();
   p.radius = 10.0;  // a_y = 22.5 m/s^2 > mu g
   REQUIRE_THROWS_WITH(solve_steady_state(p), Catch::Contains("radius") && Catch::Contains("u_exp"));
-  VehicleParams q;
-  q.max_steer = 0.5 * 3.14159265358979 / 180.0;  // half a degree cannot turn a 100 m circle
+  VehicleParams q = kVehicleSchema.defaults();
+  q.max_steer_deg = 0.5;  // half a degree cannot turn a 100 m circle
   REQUIRE_THROWS_WITH(solve_steady_state(q), Catch::Contains("max_steer"));
 }
 
 TEST_CASE("Linearisation: the discrete model predicts the nonlinear RK4 step") {
-  const VehicleParams p;
+  const VehicleParams p = kVehicleSchema.defaults();
   const SteadyState ss = solve_steady_state(p);
   const LinearModel d = discretise(linearise(p, ss), p.dt);
   const BicycleModel model(p);

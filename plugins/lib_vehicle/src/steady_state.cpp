@@ -1,9 +1,7 @@
-#include <vehicle/steady_state.hpp>
-
-#include <rl/sdk/error.hpp>
-
 #include <cmath>
+#include <rl/sdk/error.hpp>
 #include <string>
+#include <vehicle/steady_state.hpp>
 
 namespace rl::vehicle {
 
@@ -61,8 +59,9 @@ SteadyState solve_steady_state(const VehicleParams& p) {
                                 ": the tyres cannot hold the car on this circle at this speed; "
                                 "choose a larger radius or a lower u_exp");
   const SteadyState s = candidate(p, v, delta);
-  if (std::abs(s.input.delta) > p.max_steer)
-    throw sdk::invalid_argument("steady-state cornering at " + where(p) + " needs a steering angle of " +
+  if (std::abs(s.input.delta) > p.max_steer())
+    throw sdk::invalid_argument("steady-state cornering at " + where(p) +
+                                " needs a steering angle of " +
                                 std::to_string(s.input.delta * 180.0 / 3.14159265358979323846) +
                                 " degrees, beyond max_steer; raise max_steer or the radius");
   if (std::abs(s.input.a_x) > p.max_accel)
