@@ -219,6 +219,18 @@ fn drop_payload(payload: Box<dyn Any + Send>) {
     }
 }
 
+/// The outermost layer of every entry point: `body`'s value, or `fallback`
+/// if it panicked (the payload dropped safely). Nothing unwinds out of it.
+fn catch<R>(fallback: R, body: impl FnOnce() -> R) -> R {
+    match catch_unwind(AssertUnwindSafe(body)) {
+        Ok(value) => value,
+        Err(payload) => {
+            drop_payload(payload);
+            fallback
+        }
+    }
+}
+
 /// The status and message of `body`'s outcome; a panic is `Internal`.
 /// Returns the panic's text too, so the caller can poison its instance.
 fn run(err: *mut ffi::rl_error_t, what: &str, body: impl FnOnce() -> Result<()>) -> (ffi::rl_status_t, Option<String>) {
@@ -243,22 +255,12 @@ fn run(err: *mut ffi::rl_error_t, what: &str, body: impl FnOnce() -> Result<()>)
 pub fn guard(err: *mut ffi::rl_error_t, what: &str, body: impl FnOnce() -> Result<()>) -> ffi::rl_status_t {
     // Even building the message could panic (allocation failure aborts, but
     // a Display impl might not): catch that too.
-    match catch_unwind(AssertUnwindSafe(|| run(err, what, body).0)) {
-        Ok(status) => status,
-        Err(payload) => {
-            drop_payload(payload);
-            ffi::RL_STATUS_INTERNAL
-        }
-    }
+    catch(ffi::RL_STATUS_INTERNAL, || run(err, what, body).0)
 }
 
-/// An instance box that refuses every call after one of them panicked (its
-/// state may be half-updated).
-trait Poisonable {
-    fn poisoned(&mut self) -> &mut Option<String>;
-}
-
-unsafe fn guarded<B: Poisonable>(
+/// `guard` for a call on an instance: refuses every call after one of them
+/// panicked (its state may be half-updated), and poisons it on a panic.
+unsafe fn guarded<B: Instance>(
     b: *mut B,
     err: *mut ffi::rl_error_t,
     what: &str,
@@ -269,7 +271,7 @@ unsafe fn guarded<B: Poisonable>(
         return ffi::RL_STATUS_INVALID_ARGUMENT;
     }
     let b = &mut *b;
-    let outcome = catch_unwind(AssertUnwindSafe(|| {
+    catch(ffi::RL_STATUS_INTERNAL, || {
         if let Some(text) = b.poisoned() {
             let message = format!("{} refused: an earlier call panicked ({})", what, text);
             write_error(err, &message);
@@ -280,14 +282,7 @@ unsafe fn guarded<B: Poisonable>(
             *b.poisoned() = panic;
         }
         status
-    }));
-    match outcome {
-        Ok(status) => status,
-        Err(payload) => {
-            drop_payload(payload);
-            ffi::RL_STATUS_INTERNAL
-        }
-    }
+    })
 }
 
 unsafe fn slice<'a, T>(ptr: *const T, len: usize) -> Result<&'a [T]> {
@@ -369,6 +364,197 @@ impl MetricNames {
     }
 }
 
+// -------------------------------------------------------------- instances
+
+/// The host's handle of an instance, `rl_agent_t` or `rl_env_t`: its
+/// `data` points to the box that holds it.
+trait Handle {
+    fn data(&self) -> *mut c_void;
+    fn set_data(&mut self, data: *mut c_void);
+}
+
+impl Handle for ffi::rl_agent_t {
+    fn data(&self) -> *mut c_void {
+        self.data
+    }
+    fn set_data(&mut self, data: *mut c_void) {
+        self.data = data;
+    }
+}
+
+impl Handle for ffi::rl_env_t {
+    fn data(&self) -> *mut c_void {
+        self.data
+    }
+    fn set_data(&mut self, data: *mut c_void) {
+        self.data = data;
+    }
+}
+
+/// What the agent and environment adapters share. Each box (`AgentBox`,
+/// `EnvBox`) holds the host's handle, the plugin's value and a poison flag;
+/// the callbacks that work alike for both (`destroy`, `get_extension`, the
+/// state extension's `save` and `load`, the metrics) are generic over this.
+trait Instance: Sized + 'static {
+    type Handle: Handle;
+    /// `&mut (*this).c` without making a reference: the handle the host
+    /// holds keeps the provenance of the box pointer.
+    unsafe fn handle(this: *mut Self) -> *mut Self::Handle;
+    /// The text of the panic that poisoned the instance, if one did.
+    fn poisoned(&mut self) -> &mut Option<String>;
+    /// `get_extension` on an instance that is not poisoned: the table for
+    /// `id` (with its NUL) if the instance offers it, else NULL.
+    fn extension(&mut self, id: &[u8]) -> *const c_void;
+
+    /// The plugin's checkpoints (the state extension), if it offers them.
+    fn checkpoint(&mut self) -> Option<&mut dyn Checkpoint>;
+    /// The adapter's own part of a checkpoint, ahead of the plugin's: an
+    /// environment's phase, nothing for an agent (it is idle whenever saved).
+    type Saved;
+    /// Refuses `save` or `load` (`what`) when the adapter's phase forbids it.
+    fn may_checkpoint(&self, what: &str) -> Result<()>;
+    fn save_own(&self, w: &mut Writer) -> Result<()>;
+    fn read_own(r: &mut Reader) -> Result<Self::Saved>;
+    /// Applies what `read_own` read, once the plugin's state has loaded.
+    fn restore_own(&mut self, saved: Self::Saved);
+
+    /// The name of the metrics callback, for its messages.
+    const METRICS_CALL: &'static str;
+    /// The plugin's metrics of the moment (`out` is empty).
+    fn fill_metrics(&mut self, out: &mut Vec<Metric>) -> Result<()>;
+    fn metric_names(&mut self) -> &mut MetricNames;
+    /// The observation and action spaces.
+    fn spaces(&self) -> (&Space, &Space);
+
+    /// Both spaces are discrete: the only case that offers the discrete calls.
+    fn discrete_spaces(&self) -> bool {
+        let (observation, action) = self.spaces();
+        observation.is_discrete() && action.is_discrete()
+    }
+
+    /// The box behind a handle from the host (NULL for NULL).
+    unsafe fn of(c: *const Self::Handle) -> *mut Self {
+        if c.is_null() {
+            std::ptr::null_mut()
+        } else {
+            (*c).data() as *mut Self
+        }
+    }
+
+    /// Moves the instance into its box and hands the host its handle.
+    unsafe fn publish(self, out: &mut *mut Self::Handle) {
+        let raw = Box::into_raw(Box::new(self));
+        let c = Self::handle(raw);
+        (*c).set_data(raw as *mut c_void);
+        *out = c;
+    }
+}
+
+/// The `Instance` items that only reach a field of the box; both boxes
+/// name these fields alike (a generic cannot name a field).
+macro_rules! instance_fields {
+    ($handle:ty) => {
+        type Handle = $handle;
+        unsafe fn handle(this: *mut Self) -> *mut $handle {
+            std::ptr::addr_of_mut!((*this).c)
+        }
+        fn poisoned(&mut self) -> &mut Option<String> {
+            &mut self.poisoned
+        }
+        fn checkpoint(&mut self) -> Option<&mut dyn Checkpoint> {
+            self.imp.as_checkpoint()
+        }
+        fn metric_names(&mut self) -> &mut MetricNames {
+            &mut self.metrics
+        }
+        fn spaces(&self) -> (&Space, &Space) {
+            (&self.observation_space, &self.action_space)
+        }
+    };
+}
+
+/// `get_extension`'s answer for an extension the instance knows: its
+/// table if `offered`, else NULL.
+fn offer<E>(offered: bool, table: &'static E) -> *const c_void {
+    if offered {
+        table as *const E as *const c_void
+    } else {
+        std::ptr::null()
+    }
+}
+
+unsafe extern "C" fn destroy<B: Instance>(c: *const B::Handle) {
+    let b = B::of(c);
+    if !b.is_null() {
+        catch((), || drop(Box::from_raw(b)));
+    }
+}
+
+unsafe extern "C" fn get_extension<B: Instance>(c: *const B::Handle, id: *const c_char) -> *const c_void {
+    let b = B::of(c);
+    if b.is_null() || id.is_null() {
+        return std::ptr::null();
+    }
+    catch(std::ptr::null(), || {
+        let b = &mut *b;
+        if b.poisoned().is_some() {
+            return std::ptr::null();
+        }
+        b.extension(CStr::from_ptr(id).to_bytes_with_nul())
+    })
+}
+
+/// The state extension's `save`: the adapter's part, then the plugin's.
+unsafe extern "C" fn save<B: Instance>(
+    c: *const B::Handle,
+    out: *const ffi::rl_ostream_t,
+    err: *mut ffi::rl_error_t,
+) -> ffi::rl_status_t {
+    guarded(B::of(c), err, "save", |b| {
+        b.may_checkpoint("save")?;
+        let mut w = Writer::from_raw(out)?;
+        b.save_own(&mut w)?;
+        let state = b.checkpoint().ok_or_else(|| Error::unsupported("no checkpoints"))?;
+        state.save(&mut w)
+    })
+}
+
+/// The state extension's `load`: the adapter's part takes effect only once
+/// the plugin's state has loaded.
+unsafe extern "C" fn load<B: Instance>(
+    c: *const B::Handle,
+    input: *const ffi::rl_istream_t,
+    err: *mut ffi::rl_error_t,
+) -> ffi::rl_status_t {
+    guarded(B::of(c), err, "load", |b| {
+        b.may_checkpoint("load")?;
+        let mut r = Reader::from_raw(input)?;
+        let own = B::read_own(&mut r)?;
+        let state = b.checkpoint().ok_or_else(|| Error::unsupported("no checkpoints"))?;
+        state.load(&mut r)?;
+        b.restore_own(own);
+        Ok(())
+    })
+}
+
+/// An environment's `episode_metrics`, an agent's training `metrics`.
+unsafe extern "C" fn metrics<B: Instance>(
+    c: *const B::Handle,
+    out: *mut ffi::rl_metric_t,
+    capacity: usize,
+    count: *mut usize,
+    err: *mut ffi::rl_error_t,
+) -> ffi::rl_status_t {
+    guarded(B::of(c), err, B::METRICS_CALL, |b| {
+        let mut scratch = std::mem::take(&mut b.metric_names().scratch);
+        scratch.clear();
+        let filled = b.fill_metrics(&mut scratch);
+        b.metric_names().scratch = scratch;
+        filled?;
+        b.metric_names().copy_out(out, capacity, count)
+    })
+}
+
 // ----------------------------------------------------------- agent adapter
 
 #[derive(Clone, Copy, PartialEq, Eq)]
@@ -389,20 +575,7 @@ struct AgentBox<T: Agent> {
     poisoned: Option<String>,
 }
 
-impl<T: Agent> Poisonable for AgentBox<T> {
-    fn poisoned(&mut self) -> &mut Option<String> {
-        &mut self.poisoned
-    }
-}
-
 impl<T: Agent> AgentBox<T> {
-    unsafe fn of(agent: *const ffi::rl_agent_t) -> *mut AgentBox<T> {
-        if agent.is_null() {
-            std::ptr::null_mut()
-        } else {
-            (*agent).data as *mut AgentBox<T>
-        }
-    }
     fn require_episode(&self, what: &str) -> Result<()> {
         if self.phase == AgentPhase::Idle {
             return Err(Error::call_order(format!("{} outside an episode; call begin_episode first", what)));
@@ -423,24 +596,51 @@ impl<T: Agent> AgentBox<T> {
     }
 }
 
+impl<T: Agent> Instance for AgentBox<T> {
+    instance_fields!(ffi::rl_agent_t);
+
+    fn extension(&mut self, id: &[u8]) -> *const c_void {
+        match id {
+            ffi::RL_EXT_AGENT_STATE => offer(self.imp.as_checkpoint().is_some(), &AgentExt::<T>::STATE),
+            ffi::RL_EXT_AGENT_METRICS => offer(self.imp.as_metrics().is_some(), &AgentExt::<T>::METRICS),
+            ffi::RL_EXT_AGENT_DISCRETE => {
+                offer(self.discrete_spaces() && self.imp.as_discrete().is_some(), &AgentExt::<T>::DISCRETE)
+            }
+            _ => std::ptr::null(),
+        }
+    }
+
+    type Saved = ();
+    fn may_checkpoint(&self, what: &str) -> Result<()> {
+        self.require_idle(what)
+    }
+    fn save_own(&self, _: &mut Writer) -> Result<()> {
+        Ok(())
+    }
+    fn read_own(_: &mut Reader) -> Result<()> {
+        Ok(())
+    }
+    fn restore_own(&mut self, _: ()) {}
+
+    const METRICS_CALL: &'static str = "metrics";
+    fn fill_metrics(&mut self, out: &mut Vec<Metric>) -> Result<()> {
+        let m = self.imp.as_metrics().ok_or_else(|| Error::unsupported("no training metrics"))?;
+        m.training_metrics(out);
+        Ok(())
+    }
+}
+
 /// The ABI's extension tables for an agent type, one static set per type.
 struct AgentExt<T>(PhantomData<T>);
 
 impl<T: Agent> AgentExt<T> {
     const STATE: ffi::rl_agent_state_t =
-        ffi::rl_agent_state_t { save: Some(agent_save::<T>), load: Some(agent_load::<T>) };
-    const METRICS: ffi::rl_agent_metrics_t = ffi::rl_agent_metrics_t { metrics: Some(agent_metrics::<T>) };
-    const DISCRETE: ffi::rl_agent_discrete_t =
-        ffi::rl_agent_discrete_t { act: Some(agent_act_discrete::<T>), observe: Some(agent_observe_discrete::<T>) };
-}
-
-unsafe extern "C" fn agent_destroy<T: Agent>(agent: *const ffi::rl_agent_t) {
-    let b = AgentBox::<T>::of(agent);
-    if !b.is_null() {
-        if let Err(payload) = catch_unwind(AssertUnwindSafe(|| drop(Box::from_raw(b)))) {
-            drop_payload(payload);
-        }
-    }
+        ffi::rl_agent_state_t { save: Some(save::<AgentBox<T>>), load: Some(load::<AgentBox<T>>) };
+    const METRICS: ffi::rl_agent_metrics_t = ffi::rl_agent_metrics_t { metrics: Some(metrics::<AgentBox<T>>) };
+    const DISCRETE: ffi::rl_agent_discrete_t = ffi::rl_agent_discrete_t {
+        act: Some(agent_act_discrete::<T>),
+        observe: Some(agent_observe::<T, ffi::rl_discrete_transition_t>),
+    };
 }
 
 unsafe extern "C" fn agent_begin_episode<T: Agent>(
@@ -483,24 +683,57 @@ unsafe extern "C" fn agent_act<T: Agent>(
     })
 }
 
-unsafe extern "C" fn agent_observe<T: Agent>(
+/// A transition as the host passes it to `observe`, in either form.
+trait HostTransition {
+    /// The callback's name, for its messages.
+    const CALL: &'static str;
+    /// Checks the transition against the spaces and hands it to the plugin.
+    unsafe fn deliver<T: Agent>(&self, b: &mut AgentBox<T>) -> Result<()>;
+}
+
+impl HostTransition for ffi::rl_transition_t {
+    const CALL: &'static str = "observe";
+    unsafe fn deliver<T: Agent>(&self, b: &mut AgentBox<T>) -> Result<()> {
+        check_length(self.action_length, b.action_space.size(), "the transition's action")?;
+        check_length(self.observation_length, b.observation_space.size(), "the transition's next observation")?;
+        b.imp.observe(&Transition {
+            action: slice(self.action, self.action_length)?,
+            reward: self.reward,
+            next_observation: slice(self.next_observation, self.observation_length)?,
+            terminated: self.terminated != 0,
+            truncated: self.truncated != 0,
+        })
+    }
+}
+
+impl HostTransition for ffi::rl_discrete_transition_t {
+    const CALL: &'static str = "observe (discrete)";
+    unsafe fn deliver<T: Agent>(&self, b: &mut AgentBox<T>) -> Result<()> {
+        check_index(self.action, b.action_space.n().unwrap_or(0), "the transition's action")?;
+        check_index(self.next_state, b.observation_space.n().unwrap_or(0), "the transition's next state")?;
+        let t = DiscreteTransition {
+            action: self.action,
+            reward: self.reward,
+            next_state: self.next_state,
+            terminated: self.terminated != 0,
+            truncated: self.truncated != 0,
+        };
+        let d = b.imp.as_discrete().ok_or_else(|| Error::unsupported("no discrete calls"))?;
+        d.observe_discrete(&t)
+    }
+}
+
+/// `observe`, and the discrete extension's `observe`: after the `act` of a
+/// training episode, once per act.
+unsafe extern "C" fn agent_observe<T: Agent, R: HostTransition>(
     agent: *const ffi::rl_agent_t,
-    transition: *const ffi::rl_transition_t,
+    transition: *const R,
     err: *mut ffi::rl_error_t,
 ) -> ffi::rl_status_t {
-    guarded(AgentBox::<T>::of(agent), err, "observe", |b| {
+    guarded(AgentBox::<T>::of(agent), err, R::CALL, |b| {
         b.require_acted()?;
         let t = transition.as_ref().ok_or_else(|| Error::invalid_argument("transition is NULL"))?;
-        check_length(t.action_length, b.action_space.size(), "the transition's action")?;
-        check_length(t.observation_length, b.observation_space.size(), "the transition's next observation")?;
-        let t = Transition {
-            action: slice(t.action, t.action_length)?,
-            reward: t.reward,
-            next_observation: slice(t.next_observation, t.observation_length)?,
-            terminated: t.terminated != 0,
-            truncated: t.truncated != 0,
-        };
-        b.imp.observe(&t)?;
+        t.deliver(b)?;
         b.phase = AgentPhase::InEpisode;
         Ok(())
     })
@@ -546,107 +779,6 @@ unsafe extern "C" fn agent_act_discrete<T: Agent>(
     })
 }
 
-unsafe extern "C" fn agent_observe_discrete<T: Agent>(
-    agent: *const ffi::rl_agent_t,
-    transition: *const ffi::rl_discrete_transition_t,
-    err: *mut ffi::rl_error_t,
-) -> ffi::rl_status_t {
-    guarded(AgentBox::<T>::of(agent), err, "observe (discrete)", |b| {
-        b.require_acted()?;
-        let t = transition.as_ref().ok_or_else(|| Error::invalid_argument("transition is NULL"))?;
-        check_index(t.action, b.action_space.n().unwrap_or(0), "the transition's action")?;
-        check_index(t.next_state, b.observation_space.n().unwrap_or(0), "the transition's next state")?;
-        let t = DiscreteTransition {
-            action: t.action,
-            reward: t.reward,
-            next_state: t.next_state,
-            terminated: t.terminated != 0,
-            truncated: t.truncated != 0,
-        };
-        let d = b.imp.as_discrete().ok_or_else(|| Error::unsupported("no discrete calls"))?;
-        d.observe_discrete(&t)?;
-        b.phase = AgentPhase::InEpisode;
-        Ok(())
-    })
-}
-
-unsafe extern "C" fn agent_save<T: Agent>(
-    agent: *const ffi::rl_agent_t,
-    out: *const ffi::rl_ostream_t,
-    err: *mut ffi::rl_error_t,
-) -> ffi::rl_status_t {
-    guarded(AgentBox::<T>::of(agent), err, "save", |b| {
-        b.require_idle("save")?;
-        let mut w = Writer::from_raw(out)?;
-        let c = b.imp.as_checkpoint().ok_or_else(|| Error::unsupported("no checkpoints"))?;
-        c.save(&mut w)
-    })
-}
-
-unsafe extern "C" fn agent_load<T: Agent>(
-    agent: *const ffi::rl_agent_t,
-    input: *const ffi::rl_istream_t,
-    err: *mut ffi::rl_error_t,
-) -> ffi::rl_status_t {
-    guarded(AgentBox::<T>::of(agent), err, "load", |b| {
-        b.require_idle("load")?;
-        let mut r = Reader::from_raw(input)?;
-        let c = b.imp.as_checkpoint().ok_or_else(|| Error::unsupported("no checkpoints"))?;
-        c.load(&mut r)
-    })
-}
-
-unsafe extern "C" fn agent_metrics<T: Agent>(
-    agent: *const ffi::rl_agent_t,
-    out: *mut ffi::rl_metric_t,
-    capacity: usize,
-    count: *mut usize,
-    err: *mut ffi::rl_error_t,
-) -> ffi::rl_status_t {
-    guarded(AgentBox::<T>::of(agent), err, "metrics", |b| {
-        let mut scratch = std::mem::take(&mut b.metrics.scratch);
-        scratch.clear();
-        let m = b.imp.as_metrics().ok_or_else(|| Error::unsupported("no training metrics"))?;
-        m.training_metrics(&mut scratch);
-        b.metrics.scratch = scratch;
-        b.metrics.copy_out(out, capacity, count)
-    })
-}
-
-unsafe extern "C" fn agent_get_extension<T: Agent>(agent: *const ffi::rl_agent_t, id: *const c_char) -> *const c_void {
-    let b = AgentBox::<T>::of(agent);
-    if b.is_null() || id.is_null() {
-        return std::ptr::null();
-    }
-    let found = catch_unwind(AssertUnwindSafe(|| {
-        let b = &mut *b;
-        if b.poisoned.is_some() {
-            return std::ptr::null();
-        }
-        if id_is(id, ffi::RL_EXT_AGENT_STATE) && b.imp.as_checkpoint().is_some() {
-            return &AgentExt::<T>::STATE as *const ffi::rl_agent_state_t as *const c_void;
-        }
-        if id_is(id, ffi::RL_EXT_AGENT_METRICS) && b.imp.as_metrics().is_some() {
-            return &AgentExt::<T>::METRICS as *const ffi::rl_agent_metrics_t as *const c_void;
-        }
-        if id_is(id, ffi::RL_EXT_AGENT_DISCRETE)
-            && b.observation_space.is_discrete()
-            && b.action_space.is_discrete()
-            && b.imp.as_discrete().is_some()
-        {
-            return &AgentExt::<T>::DISCRETE as *const ffi::rl_agent_discrete_t as *const c_void;
-        }
-        std::ptr::null()
-    }));
-    match found {
-        Ok(p) => p,
-        Err(payload) => {
-            drop_payload(payload);
-            std::ptr::null()
-        }
-    }
-}
-
 #[doc(hidden)]
 #[allow(clippy::too_many_arguments)]
 pub unsafe fn create_agent<T: Agent>(
@@ -665,16 +797,16 @@ pub unsafe fn create_agent<T: Agent>(
         let action_space = Space::from_raw(action_space)?;
         let params = Params::from_raw(params);
         let imp = T::create(&params, &observation_space, &action_space, Host::from_raw(host), seed)?;
-        let raw = Box::into_raw(Box::new(AgentBox {
+        let agent = AgentBox {
             c: ffi::rl_agent_t {
                 descriptor: &descriptor.0,
                 data: std::ptr::null_mut(),
-                destroy: Some(agent_destroy::<T>),
+                destroy: Some(destroy::<AgentBox<T>>),
                 begin_episode: Some(agent_begin_episode::<T>),
                 act: Some(agent_act::<T>),
-                observe: Some(agent_observe::<T>),
+                observe: Some(agent_observe::<T, ffi::rl_transition_t>),
                 end_episode: Some(agent_end_episode::<T>),
-                get_extension: Some(agent_get_extension::<T>),
+                get_extension: Some(get_extension::<AgentBox<T>>),
             },
             imp,
             observation_space,
@@ -683,9 +815,8 @@ pub unsafe fn create_agent<T: Agent>(
             training: false,
             metrics: MetricNames::default(),
             poisoned: None,
-        }));
-        (*raw).c.data = raw as *mut c_void;
-        *out = std::ptr::addr_of_mut!((*raw).c);
+        };
+        agent.publish(out);
         Ok(())
     })
 }
@@ -711,20 +842,7 @@ struct EnvBox<T: Env> {
     poisoned: Option<String>,
 }
 
-impl<T: Env> Poisonable for EnvBox<T> {
-    fn poisoned(&mut self) -> &mut Option<String> {
-        &mut self.poisoned
-    }
-}
-
 impl<T: Env> EnvBox<T> {
-    unsafe fn of(env: *const ffi::rl_env_t) -> *mut EnvBox<T> {
-        if env.is_null() {
-            std::ptr::null_mut()
-        } else {
-            (*env).data as *mut EnvBox<T>
-        }
-    }
     fn require_running(&self) -> Result<()> {
         match self.phase {
             EnvPhase::Running => Ok(()),
@@ -745,43 +863,72 @@ impl<T: Env> EnvBox<T> {
     }
 }
 
-struct EnvExt<T>(PhantomData<T>);
+impl<T: Env> Instance for EnvBox<T> {
+    instance_fields!(ffi::rl_env_t);
 
-impl<T: Env> EnvExt<T> {
-    const STATE: ffi::rl_env_state_t = ffi::rl_env_state_t { save: Some(env_save::<T>), load: Some(env_load::<T>) };
-    const DISCRETE: ffi::rl_env_discrete_t = ffi::rl_env_discrete_t { step: Some(env_step_discrete::<T>) };
-}
-
-unsafe extern "C" fn env_destroy<T: Env>(env: *const ffi::rl_env_t) {
-    let b = EnvBox::<T>::of(env);
-    if !b.is_null() {
-        if let Err(payload) = catch_unwind(AssertUnwindSafe(|| drop(Box::from_raw(b)))) {
-            drop_payload(payload);
+    fn extension(&mut self, id: &[u8]) -> *const c_void {
+        match id {
+            ffi::RL_EXT_ENV_STATE => offer(self.imp.as_checkpoint().is_some(), &EnvExt::<T>::STATE),
+            ffi::RL_EXT_ENV_DISCRETE => {
+                offer(self.discrete_spaces() && self.imp.as_discrete().is_some(), &EnvExt::<T>::DISCRETE)
+            }
+            _ => std::ptr::null(),
         }
+    }
+
+    /// The phase, as one byte.
+    type Saved = EnvPhase;
+    fn may_checkpoint(&self, _: &str) -> Result<()> {
+        Ok(())
+    }
+    fn save_own(&self, w: &mut Writer) -> Result<()> {
+        w.u8(self.phase as u8)
+    }
+    fn read_own(r: &mut Reader) -> Result<EnvPhase> {
+        match r.u8()? {
+            0 => Ok(EnvPhase::Created),
+            1 => Ok(EnvPhase::Running),
+            2 => Ok(EnvPhase::Ended),
+            _ => Err(Error::io("checkpoint: corrupt environment phase")),
+        }
+    }
+    fn restore_own(&mut self, phase: EnvPhase) {
+        self.phase = phase;
+    }
+
+    const METRICS_CALL: &'static str = "episode_metrics";
+    fn fill_metrics(&mut self, out: &mut Vec<Metric>) -> Result<()> {
+        self.imp.episode_metrics(out);
+        Ok(())
     }
 }
 
-unsafe extern "C" fn env_observation_space<T: Env>(
-    env: *const ffi::rl_env_t,
-    out: *mut ffi::rl_space_t,
-    err: *mut ffi::rl_error_t,
-) -> ffi::rl_status_t {
-    guarded(EnvBox::<T>::of(env), err, "observation_space", |b| {
-        *out_ref(out, "out")? = b.observation_c;
-        Ok(())
-    })
+struct EnvExt<T>(PhantomData<T>);
+
+impl<T: Env> EnvExt<T> {
+    const STATE: ffi::rl_env_state_t =
+        ffi::rl_env_state_t { save: Some(save::<EnvBox<T>>), load: Some(load::<EnvBox<T>>) };
+    const DISCRETE: ffi::rl_env_discrete_t = ffi::rl_env_discrete_t { step: Some(env_step_discrete::<T>) };
 }
 
-unsafe extern "C" fn env_action_space<T: Env>(
-    env: *const ffi::rl_env_t,
-    out: *mut ffi::rl_space_t,
-    err: *mut ffi::rl_error_t,
-) -> ffi::rl_status_t {
-    guarded(EnvBox::<T>::of(env), err, "action_space", |b| {
-        *out_ref(out, "out")? = b.action_c;
-        Ok(())
-    })
+/// `observation_space` and `action_space`: the C views made at create.
+macro_rules! env_space_callback {
+    ($name:ident, $what:literal, $field:ident) => {
+        unsafe extern "C" fn $name<T: Env>(
+            env: *const ffi::rl_env_t,
+            out: *mut ffi::rl_space_t,
+            err: *mut ffi::rl_error_t,
+        ) -> ffi::rl_status_t {
+            guarded(EnvBox::<T>::of(env), err, $what, |b| {
+                *out_ref(out, "out")? = b.$field;
+                Ok(())
+            })
+        }
+    };
 }
+
+env_space_callback!(env_observation_space, "observation_space", observation_c);
+env_space_callback!(env_action_space, "action_space", action_c);
 
 unsafe extern "C" fn env_reset<T: Env>(
     env: *const ffi::rl_env_t,
@@ -844,86 +991,6 @@ unsafe extern "C" fn env_step_discrete<T: Env>(
     })
 }
 
-unsafe extern "C" fn env_episode_metrics<T: Env>(
-    env: *const ffi::rl_env_t,
-    out: *mut ffi::rl_metric_t,
-    capacity: usize,
-    count: *mut usize,
-    err: *mut ffi::rl_error_t,
-) -> ffi::rl_status_t {
-    guarded(EnvBox::<T>::of(env), err, "episode_metrics", |b| {
-        let mut scratch = std::mem::take(&mut b.metrics.scratch);
-        scratch.clear();
-        b.imp.episode_metrics(&mut scratch);
-        b.metrics.scratch = scratch;
-        b.metrics.copy_out(out, capacity, count)
-    })
-}
-
-unsafe extern "C" fn env_save<T: Env>(
-    env: *const ffi::rl_env_t,
-    out: *const ffi::rl_ostream_t,
-    err: *mut ffi::rl_error_t,
-) -> ffi::rl_status_t {
-    guarded(EnvBox::<T>::of(env), err, "save", |b| {
-        let mut w = Writer::from_raw(out)?;
-        w.u8(b.phase as u8)?;
-        let c = b.imp.as_checkpoint().ok_or_else(|| Error::unsupported("no checkpoints"))?;
-        c.save(&mut w)
-    })
-}
-
-unsafe extern "C" fn env_load<T: Env>(
-    env: *const ffi::rl_env_t,
-    input: *const ffi::rl_istream_t,
-    err: *mut ffi::rl_error_t,
-) -> ffi::rl_status_t {
-    guarded(EnvBox::<T>::of(env), err, "load", |b| {
-        let mut r = Reader::from_raw(input)?;
-        let phase = match r.u8()? {
-            0 => EnvPhase::Created,
-            1 => EnvPhase::Running,
-            2 => EnvPhase::Ended,
-            _ => return Err(Error::io("checkpoint: corrupt environment phase")),
-        };
-        let c = b.imp.as_checkpoint().ok_or_else(|| Error::unsupported("no checkpoints"))?;
-        c.load(&mut r)?;
-        b.phase = phase;
-        Ok(())
-    })
-}
-
-unsafe extern "C" fn env_get_extension<T: Env>(env: *const ffi::rl_env_t, id: *const c_char) -> *const c_void {
-    let b = EnvBox::<T>::of(env);
-    if b.is_null() || id.is_null() {
-        return std::ptr::null();
-    }
-    let found = catch_unwind(AssertUnwindSafe(|| {
-        let b = &mut *b;
-        if b.poisoned.is_some() {
-            return std::ptr::null();
-        }
-        if id_is(id, ffi::RL_EXT_ENV_STATE) && b.imp.as_checkpoint().is_some() {
-            return &EnvExt::<T>::STATE as *const ffi::rl_env_state_t as *const c_void;
-        }
-        if id_is(id, ffi::RL_EXT_ENV_DISCRETE)
-            && b.observation_space.is_discrete()
-            && b.action_space.is_discrete()
-            && b.imp.as_discrete().is_some()
-        {
-            return &EnvExt::<T>::DISCRETE as *const ffi::rl_env_discrete_t as *const c_void;
-        }
-        std::ptr::null()
-    }));
-    match found {
-        Ok(p) => p,
-        Err(payload) => {
-            drop_payload(payload);
-            std::ptr::null()
-        }
-    }
-}
-
 #[doc(hidden)]
 pub unsafe fn create_env<T: Env>(
     descriptor: &'static Descriptor,
@@ -938,17 +1005,17 @@ pub unsafe fn create_env<T: Env>(
         let imp = T::create(&params, Host::from_raw(host))?;
         let observation_space = imp.observation_space();
         let action_space = imp.action_space();
-        let raw = Box::into_raw(Box::new(EnvBox {
+        let env = EnvBox {
             c: ffi::rl_env_t {
                 descriptor: &descriptor.0,
                 data: std::ptr::null_mut(),
-                destroy: Some(env_destroy::<T>),
+                destroy: Some(destroy::<EnvBox<T>>),
                 observation_space: Some(env_observation_space::<T>),
                 action_space: Some(env_action_space::<T>),
                 reset: Some(env_reset::<T>),
                 step: Some(env_step::<T>),
-                episode_metrics: Some(env_episode_metrics::<T>),
-                get_extension: Some(env_get_extension::<T>),
+                episode_metrics: Some(metrics::<EnvBox<T>>),
+                get_extension: Some(get_extension::<EnvBox<T>>),
             },
             imp,
             observation_c: observation_space.to_raw(),
@@ -958,11 +1025,10 @@ pub unsafe fn create_env<T: Env>(
             phase: EnvPhase::Created,
             metrics: MetricNames::default(),
             poisoned: None,
-        }));
-        // The C views point into the spaces' vectors, which moved into the
+        };
+        // The C views point into the spaces' vectors, which move into the
         // box with their heap buffers unchanged.
-        (*raw).c.data = raw as *mut c_void;
-        *out = std::ptr::addr_of_mut!((*raw).c);
+        env.publish(out);
         Ok(())
     })
 }
@@ -1063,6 +1129,27 @@ unsafe extern "C" fn factory_descriptor(f: *const ffi::rl_plugin_factory_t, inde
     }
 }
 
+/// The descriptor and the create function (picked from the record by
+/// `pick`) of the plugin `id`, which must be of `kind`; or the status of why
+/// there is none, its message written to `err`.
+unsafe fn find_create<F>(
+    f: *const ffi::rl_plugin_factory_t,
+    id: *const c_char,
+    kind: u32,
+    what: &str,
+    pick: impl FnOnce(&PluginRecord) -> Option<F>,
+    err: *mut ffi::rl_error_t,
+) -> std::result::Result<(&'static Descriptor, F), ffi::rl_status_t> {
+    let mut create = None;
+    let status = guard(err, what, || {
+        let f = Factory::of(f).ok_or_else(|| Error::invalid_argument("factory is NULL"))?;
+        let r = f.find(id, kind)?;
+        create = Some((r.descriptor, pick(r).ok_or_else(|| Error::internal(format!("no {}", what)))?));
+        Ok(())
+    });
+    create.ok_or(status)
+}
+
 unsafe extern "C" fn factory_create_env(
     f: *const ffi::rl_plugin_factory_t,
     id: *const c_char,
@@ -1071,16 +1158,9 @@ unsafe extern "C" fn factory_create_env(
     out: *mut *mut ffi::rl_env_t,
     err: *mut ffi::rl_error_t,
 ) -> ffi::rl_status_t {
-    let mut create = None;
-    let status = guard(err, "create_env", || {
-        let f = Factory::of(f).ok_or_else(|| Error::invalid_argument("factory is NULL"))?;
-        let r = f.find(id, ffi::RL_PLUGIN_ENVIRONMENT)?;
-        create = Some((r.descriptor, r.create_env.ok_or_else(|| Error::internal("no create_env"))?));
-        Ok(())
-    });
-    match create {
-        Some((d, c)) => c(d, params, host, out, err),
-        None => status,
+    match find_create(f, id, ffi::RL_PLUGIN_ENVIRONMENT, "create_env", |r| r.create_env, err) {
+        Ok((descriptor, create)) => create(descriptor, params, host, out, err),
+        Err(status) => status,
     }
 }
 
@@ -1096,15 +1176,8 @@ unsafe extern "C" fn factory_create_agent(
     out: *mut *mut ffi::rl_agent_t,
     err: *mut ffi::rl_error_t,
 ) -> ffi::rl_status_t {
-    let mut create = None;
-    let status = guard(err, "create_agent", || {
-        let f = Factory::of(f).ok_or_else(|| Error::invalid_argument("factory is NULL"))?;
-        let r = f.find(id, ffi::RL_PLUGIN_AGENT)?;
-        create = Some((r.descriptor, r.create_agent.ok_or_else(|| Error::internal("no create_agent"))?));
-        Ok(())
-    });
-    match create {
-        Some((d, c)) => c(d, params, observation_space, action_space, host, seed, out, err),
-        None => status,
+    match find_create(f, id, ffi::RL_PLUGIN_AGENT, "create_agent", |r| r.create_agent, err) {
+        Ok((descriptor, create)) => create(descriptor, params, observation_space, action_space, host, seed, out, err),
+        Err(status) => status,
     }
 }
