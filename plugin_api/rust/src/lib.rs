@@ -99,8 +99,7 @@ macro_rules! export {
         #[doc(hidden)]
         static __RLPLUGIN_FACTORY: $crate::Factory = $crate::Factory::new(&[
             $(
-                $crate::__rl_record!($kind, $ty, &$crate::Descriptor::new(
-                    $crate::__rl_kind!($kind),
+                $crate::__rl_record!($kind, $ty,
                     concat!($id, "\0"),
                     concat!($name, "\0"),
                     concat!($version, "\0"),
@@ -110,8 +109,8 @@ macro_rules! export {
                             $($( $crate::__rl_param!($ptype $pname { $($pbody)* }), )*)?
                         ];
                         PARAMS
-                    },
-                ))
+                    }
+                )
             ),+
         ]);
 
@@ -132,30 +131,21 @@ macro_rules! export {
     };
 }
 
-#[doc(hidden)]
-#[macro_export]
-macro_rules! __rl_kind {
-    (agent) => {
-        $crate::ffi::RL_PLUGIN_AGENT
-    };
-    (env) => {
-        $crate::ffi::RL_PLUGIN_ENVIRONMENT
-    };
-}
-
+/// One plugin's record: its descriptor (of the kind `agent` or `env`, with
+/// `Descriptor::new`'s other arguments) and its create function.
 #[doc(hidden)]
 #[macro_export]
 macro_rules! __rl_record {
-    (agent, $ty:ty, $descriptor:expr) => {
+    (agent, $ty:ty, $($descriptor:expr),+) => {
         $crate::PluginRecord {
-            descriptor: $descriptor,
+            descriptor: &$crate::Descriptor::new($crate::ffi::RL_PLUGIN_AGENT, $($descriptor),+),
             create_env: None,
             create_agent: Some($crate::__private::create_agent::<$ty>),
         }
     };
-    (env, $ty:ty, $descriptor:expr) => {
+    (env, $ty:ty, $($descriptor:expr),+) => {
         $crate::PluginRecord {
-            descriptor: $descriptor,
+            descriptor: &$crate::Descriptor::new($crate::ffi::RL_PLUGIN_ENVIRONMENT, $($descriptor),+),
             create_env: Some($crate::__private::create_env::<$ty>),
             create_agent: None,
         }
@@ -164,28 +154,15 @@ macro_rules! __rl_record {
 
 #[doc(hidden)]
 #[macro_export]
+#[rustfmt::skip] // a table: one line for each `rl_param_type_t`
 macro_rules! __rl_param_type {
-    (bool) => {
-        $crate::ffi::RL_PARAM_BOOL
-    };
-    (int) => {
-        $crate::ffi::RL_PARAM_INT
-    };
-    (real) => {
-        $crate::ffi::RL_PARAM_REAL
-    };
-    (string) => {
-        $crate::ffi::RL_PARAM_STRING
-    };
-    (int_list) => {
-        $crate::ffi::RL_PARAM_INT_LIST
-    };
-    (real_list) => {
-        $crate::ffi::RL_PARAM_REAL_LIST
-    };
-    (string_list) => {
-        $crate::ffi::RL_PARAM_STRING_LIST
-    };
+    (bool)        => { $crate::ffi::RL_PARAM_BOOL };
+    (int)         => { $crate::ffi::RL_PARAM_INT };
+    (real)        => { $crate::ffi::RL_PARAM_REAL };
+    (string)      => { $crate::ffi::RL_PARAM_STRING };
+    (int_list)    => { $crate::ffi::RL_PARAM_INT_LIST };
+    (real_list)   => { $crate::ffi::RL_PARAM_REAL_LIST };
+    (string_list) => { $crate::ffi::RL_PARAM_STRING_LIST };
 }
 
 #[doc(hidden)]
