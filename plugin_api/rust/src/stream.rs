@@ -5,6 +5,15 @@ use crate::error::{Error, Result};
 use crate::ffi;
 use std::os::raw::c_void;
 
+/// The host's stream behind `stream`, which must not be NULL and must have
+/// its function (`has_function`); the error names the `direction`.
+unsafe fn host_stream<'a, S>(stream: *const S, has_function: fn(&S) -> bool, direction: &str) -> Result<&'a S> {
+    match stream.as_ref() {
+        Some(s) if has_function(s) => Ok(s),
+        _ => Err(Error::invalid_argument(format!("{} stream is NULL", direction))),
+    }
+}
+
 /// Writes to a host-owned output stream.
 pub struct Writer<'a> {
     stream: &'a ffi::rl_ostream_t,
@@ -14,10 +23,7 @@ impl<'a> Writer<'a> {
     /// # Safety
     /// `stream` points to a valid `rl_ostream_t` for `'a`.
     pub unsafe fn from_raw(stream: *const ffi::rl_ostream_t) -> Result<Writer<'a>> {
-        if stream.is_null() || (*stream).write.is_none() {
-            return Err(Error::invalid_argument("output stream is NULL"));
-        }
-        Ok(Writer { stream: &*stream })
+        host_stream(stream, |s| s.write.is_some(), "output").map(|stream| Writer { stream })
     }
 
     pub fn bytes(&mut self, mut data: &[u8]) -> Result<()> {
@@ -64,10 +70,7 @@ impl<'a> Reader<'a> {
     /// # Safety
     /// `stream` points to a valid `rl_istream_t` for `'a`.
     pub unsafe fn from_raw(stream: *const ffi::rl_istream_t) -> Result<Reader<'a>> {
-        if stream.is_null() || (*stream).read.is_none() {
-            return Err(Error::invalid_argument("input stream is NULL"));
-        }
-        Ok(Reader { stream: &*stream })
+        host_stream(stream, |s| s.read.is_some(), "input").map(|stream| Reader { stream })
     }
 
     /// Fills `out` entirely; the end of the stream before that is an error.
