@@ -30,8 +30,9 @@ macro_rules! size {
     };
 }
 
+/// The size and every field of each struct named, in turn.
 macro_rules! layout {
-    ($t:ident { $($f:ident),* $(,)? }) => {{
+    ($($t:ident { $($f:ident),* $(,)? }),+ $(,)?) => {$({
         #[allow(dead_code)]
         fn exhaustive(x: $t) {
             let $t { $($f: _),* } = x;
@@ -49,85 +50,68 @@ macro_rules! layout {
                 pointee_size(p)
             );
         )*
-    }};
+    })+};
 }
 
+/// Each constant named, in turn (also `real!` and `string!`).
 macro_rules! int {
-    ($c:ident) => {
-        println!("const {} {}", stringify!($c), $c as i64)
+    ($($c:ident),+ $(,)?) => {
+        $(println!("const {} {}", stringify!($c), $c as i64);)+
     };
 }
 
 macro_rules! real {
-    ($c:ident) => {
-        println!("const {} bits {:016x}", stringify!($c), $c.to_bits())
+    ($($c:ident),+ $(,)?) => {
+        $(println!("const {} bits {:016x}", stringify!($c), $c.to_bits());)+
     };
 }
 
 macro_rules! string {
-    ($c:ident) => {
-        println!("const {} \"{}\"", stringify!($c), c_str($c))
+    ($($c:ident),+ $(,)?) => {
+        $(println!("const {} \"{}\"", stringify!($c), c_str($c));)+
     };
 }
 
 fn main() {
-    int!(RL_ABI_VERSION_MAJOR);
-    int!(RL_ABI_VERSION_MINOR);
-    int!(RL_ABI_VERSION_PATCH);
+    int!(RL_ABI_VERSION_MAJOR, RL_ABI_VERSION_MINOR, RL_ABI_VERSION_PATCH);
     let v = RL_ABI_VERSION_INIT;
     println!("const RL_ABI_VERSION_INIT {{{}, {}, {}}}", v.major, v.minor, v.patch);
     layout!(rl_version_t { major, minor, patch });
     string!(RL_PLUGIN_ENTRY_SYMBOL);
 
     size!(rl_status_t);
-    int!(RL_STATUS_OK);
-    int!(RL_STATUS_INVALID_ARGUMENT);
-    int!(RL_STATUS_CALL_ORDER);
-    int!(RL_STATUS_UNSUPPORTED);
-    int!(RL_STATUS_BUFFER_TOO_SMALL);
-    int!(RL_STATUS_IO);
-    int!(RL_STATUS_INTERNAL);
-    int!(RL_ERROR_MESSAGE_CAPACITY);
+    int!(
+        RL_STATUS_OK, RL_STATUS_INVALID_ARGUMENT, RL_STATUS_CALL_ORDER, RL_STATUS_UNSUPPORTED,
+        RL_STATUS_BUFFER_TOO_SMALL, RL_STATUS_IO, RL_STATUS_INTERNAL, RL_ERROR_MESSAGE_CAPACITY,
+    );
     layout!(rl_error_t { message });
 
-    layout!(rl_string_t { ptr, len });
-    layout!(rl_ostream_t { ctx, write });
-    layout!(rl_istream_t { ctx, read });
+    layout!(rl_string_t { ptr, len }, rl_ostream_t { ctx, write }, rl_istream_t { ctx, read });
 
     size!(rl_space_kind_t);
-    int!(RL_SPACE_DISCRETE);
-    int!(RL_SPACE_BOX);
-    int!(RL_SPACE_MAX_RANK);
+    int!(RL_SPACE_DISCRETE, RL_SPACE_BOX, RL_SPACE_MAX_RANK);
     real!(RL_MODEL_PROBABILITY_TOLERANCE);
     layout!(rl_space_t { kind, rank, n, shape, size, low, high });
 
     size!(rl_param_type_t);
-    int!(RL_PARAM_BOOL);
-    int!(RL_PARAM_INT);
-    int!(RL_PARAM_REAL);
-    int!(RL_PARAM_STRING);
-    int!(RL_PARAM_INT_LIST);
-    int!(RL_PARAM_REAL_LIST);
-    int!(RL_PARAM_STRING_LIST);
-    int!(RL_PARAM_HAS_MIN);
-    int!(RL_PARAM_HAS_MAX);
-    int!(RL_PARAM_REQUIRED);
-    layout!(rl_param_spec_t { name, type_, flags, min, max, default_value, choices, doc });
-    layout!(rl_param_value_t { name, type_, integer, real, string, ints, reals, strings, count, columns });
-    layout!(rl_params_t { items, count });
+    int!(
+        RL_PARAM_BOOL, RL_PARAM_INT, RL_PARAM_REAL, RL_PARAM_STRING, RL_PARAM_INT_LIST, RL_PARAM_REAL_LIST,
+        RL_PARAM_STRING_LIST, RL_PARAM_HAS_MIN, RL_PARAM_HAS_MAX, RL_PARAM_REQUIRED,
+    );
+    layout!(
+        rl_param_spec_t { name, type_, flags, min, max, default_value, choices, doc },
+        rl_param_value_t { name, type_, integer, real, string, ints, reals, strings, count, columns },
+        rl_params_t { items, count },
+    );
 
     size!(rl_plugin_kind_t);
-    int!(RL_PLUGIN_ENVIRONMENT);
-    int!(RL_PLUGIN_AGENT);
+    int!(RL_PLUGIN_ENVIRONMENT, RL_PLUGIN_AGENT);
     layout!(rl_plugin_descriptor_t { abi_version, id, name, version, kind, description, params, param_count });
 
     layout!(rl_metric_t { name, value });
 
     size!(rl_log_level_t);
-    int!(RL_LOG_DEBUG);
-    int!(RL_LOG_INFO);
-    int!(RL_LOG_WARNING);
-    int!(RL_LOG_ERROR);
+    int!(RL_LOG_DEBUG, RL_LOG_INFO, RL_LOG_WARNING, RL_LOG_ERROR);
     layout!(rl_host_t { abi_version, name, version, host_data, get_extension, log });
 
     layout!(rl_step_result_t { reward, terminated, truncated, reserved });
@@ -144,10 +128,7 @@ fn main() {
     });
 
     size!(rl_episode_end_t);
-    int!(RL_EPISODE_TERMINATED);
-    int!(RL_EPISODE_TRUNCATED);
-    int!(RL_EPISODE_TIME_LIMIT);
-    int!(RL_EPISODE_ABORTED);
+    int!(RL_EPISODE_TERMINATED, RL_EPISODE_TRUNCATED, RL_EPISODE_TIME_LIMIT, RL_EPISODE_ABORTED);
     layout!(rl_transition_t {
         action,
         action_length,
@@ -166,8 +147,10 @@ fn main() {
     layout!(rl_plugin_entry_t { abi_version, get_factory });
 
     string!(RL_EXT_ENV_TABULAR_MODEL);
-    layout!(rl_model_outcome_t { probability, next_state, reward, terminal, reserved });
-    layout!(rl_env_tabular_model_t { size, outcomes });
+    layout!(
+        rl_model_outcome_t { probability, next_state, reward, terminal, reserved },
+        rl_env_tabular_model_t { size, outcomes },
+    );
 
     string!(RL_EXT_ENV_RENDER_ANSI);
     layout!(rl_env_render_ansi_t { render });
@@ -175,10 +158,8 @@ fn main() {
     string!(RL_EXT_ENV_RENDER_PNG);
     layout!(rl_env_render_png_t { render });
 
-    string!(RL_EXT_ENV_STATE);
-    string!(RL_EXT_AGENT_STATE);
-    layout!(rl_env_state_t { save, load });
-    layout!(rl_agent_state_t { save, load });
+    string!(RL_EXT_ENV_STATE, RL_EXT_AGENT_STATE);
+    layout!(rl_env_state_t { save, load }, rl_agent_state_t { save, load });
 
     string!(RL_EXT_AGENT_METRICS);
     layout!(rl_agent_metrics_t { metrics });
@@ -186,8 +167,10 @@ fn main() {
     string!(RL_EXT_ENV_DISCRETE);
     layout!(rl_env_discrete_t { step });
     string!(RL_EXT_AGENT_DISCRETE);
-    layout!(rl_discrete_transition_t { action, reward, next_state, terminated, truncated, reserved });
-    layout!(rl_agent_discrete_t { act, observe });
+    layout!(
+        rl_discrete_transition_t { action, reward, next_state, terminated, truncated, reserved },
+        rl_agent_discrete_t { act, observe },
+    );
 
     string!(RL_EXT_AGENT_TABULAR_VALUES);
     layout!(rl_agent_tabular_values_t { states, values, greedy_actions });
