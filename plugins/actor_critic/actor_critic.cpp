@@ -3,83 +3,41 @@
 #include <algorithm>
 #include <cmath>
 #include <rl/nn/gaussian.hpp>
-#include <rl/pg/layers.hpp>
 #include <string>
+#include <utility>
 
 namespace rl::pg {
 
-ActorCriticConfig ActorCriticConfig::from(const sdk::Params& p) {
-  ActorCriticConfig c;
-  c.hidden = hidden_widths(p.ints("hidden"), "actor_critic");
-  c.activation = p.string("activation");
-  c.actor_lr = p.real("actor_lr");
-  c.critic_lr = p.real("critic_lr");
-  c.gamma = p.real("gamma");
-  c.policy = p.string("policy");
-  c.critic = p.string("critic");
-  c.exploration_noise = p.real("exploration_noise");
-  c.entropy_coef = p.real("entropy_coef");
-  c.discount_gradient = p.boolean("discount_gradient");
-  c.log_std_init = p.real("log_std_init");
-  c.optimizer = p.string("optimizer");
-  c.update_every = p.integer("update_every");
-  c.reward_scale = p.real("reward_scale");
-  c.q_baseline = p.boolean("q_baseline");
-  c.squash = p.string("squash");
-  c.td_clip = p.real("td_clip");
-  c.policy_init_scale = p.real("policy_init_scale");
-  return c;
-}
-
-namespace {
-
-const ActorCriticConfig& checked(const ActorCriticConfig& c, const sdk::Space& observation,
-                                 const sdk::Space& action) {
-  auto positive = [](double x, const char* name) {
+void ActorCriticConfig::validate() const {
+  schema.check(*this, "actor_critic");
+  PolicyGradientParams::validate("actor_critic");
+  for (const auto& [name, x] :
+       {std::pair{"actor_lr", actor_lr}, std::pair{"critic_lr", critic_lr},
+        std::pair{"reward_scale", reward_scale}, std::pair{"policy_init_scale", policy_init_scale}})
     if (!(x > 0.0) || !std::isfinite(x))
-      throw sdk::invalid_argument(std::string("actor_critic: '") + name + "' is " +
-                                  std::to_string(x) + "; it must be a finite number > 0");
-  };
-  positive(c.actor_lr, "actor_lr");
-  positive(c.critic_lr, "critic_lr");
-  positive(c.reward_scale, "reward_scale");
-  positive(c.policy_init_scale, "policy_init_scale");
-  if (!(c.td_clip >= 0.0) || !std::isfinite(c.td_clip))
-    throw sdk::invalid_argument("actor_critic: 'td_clip' is " + std::to_string(c.td_clip) +
-                                "; it must be a finite number >= 0 (0: no clipping)");
-  if (c.squash != "clip" && c.squash != "tanh")
-    throw sdk::invalid_argument("actor_critic: 'squash' is \"" + c.squash +
-                                "\"; allowed: \"clip\", \"tanh\"");
-  if (!(c.gamma >= 0.0 && c.gamma <= 1.0))
-    throw sdk::invalid_argument("actor_critic: 'gamma' is " + std::to_string(c.gamma) +
-                                "; it must lie in [0, 1]");
-  if (!(c.exploration_noise >= 0.0))
-    throw sdk::invalid_argument("actor_critic: 'exploration_noise' is " +
-                                std::to_string(c.exploration_noise) + "; it must be >= 0");
-  if (c.policy != "stochastic" && c.policy != "deterministic")
-    throw sdk::invalid_argument("actor_critic: 'policy' is \"" + c.policy +
-                                "\"; allowed: \"stochastic\", \"deterministic\"");
-  if (c.critic != "V" && c.critic != "Q")
-    throw sdk::invalid_argument("actor_critic: 'critic' is \"" + c.critic +
-                                "\"; allowed: \"V\", \"Q\"");
-  (void)activation_named(c.activation);
-  (void)step_rule_named(c.optimizer);
-  if (c.update_every < 1)
-    throw sdk::invalid_argument("actor_critic: 'update_every' is " +
-                                std::to_string(c.update_every) + "; it must be at least 1");
-  if (c.update_every > 1 && c.policy != "stochastic")
-    throw sdk::invalid_argument("actor_critic: 'update_every' is " +
-                                std::to_string(c.update_every) +
-                                "; batched steps are offered for policy = \"stochastic\" only, so "
-                                "it must be 1 here");
-  if (c.policy == "deterministic" && c.critic == "V")
+      sdk::bad_param("actor_critic", name, x, "must be a finite number > 0");
+  if (!std::isfinite(td_clip))
+    sdk::bad_param("actor_critic", "td_clip", td_clip,
+                   "must be a finite number >= 0 (0: no clipping)");
+  if (update_every > 1 && policy != Policy::stochastic)
+    sdk::bad_param("actor_critic", "update_every", std::to_string(update_every),
+                   "batched steps are offered for policy = \"stochastic\" only, so it must be 1 "
+                   "here");
+  if (policy == Policy::deterministic && critic == Critic::V)
     throw sdk::invalid_argument(
         "actor_critic: policy = \"deterministic\" with critic = \"V\" is refused: a deterministic "
         "policy is improved along grad_a of the critic, and a state-value critic gives that only "
         "through the environment, grad_a [r + gamma V(s')] = dr/da + gamma dV/ds' ds'/da, which "
         "needs the model's derivative ds'/da that a model-free agent does not have. Use critic = "
         "\"Q\" (the deterministic policy gradient) or policy = \"stochastic\".");
-  if (c.policy == "deterministic" && action.is_discrete())
+}
+
+namespace {
+
+const ActorCriticConfig& checked(const ActorCriticConfig& c, const sdk::Space& observation,
+                                 const sdk::Space& action) {
+  c.validate();
+  if (c.policy == Policy::deterministic && action.is_discrete())
     throw sdk::invalid_argument(
         "actor_critic: policy = \"deterministic\" needs a box action space (it follows "
         "grad_a Q(s, a), which does not exist for discrete actions), and this environment's "
@@ -95,18 +53,20 @@ const ActorCriticConfig& checked(const ActorCriticConfig& c, const sdk::Space& o
 
 ActorCritic::ActorCritic(const sdk::Params& params, const sdk::Space& observation,
                          const sdk::Space& action, const sdk::Host&, uint64_t seed)
-    : ActorCritic(ActorCriticConfig::from(params), observation, action, seed) {}
+    : ActorCritic(ActorCriticConfig::schema.read(params, "actor_critic"), observation, action,
+                  seed) {}
 
 ActorCritic::ActorCritic(const ActorCriticConfig& config, const sdk::Space& observation,
                          const sdk::Space& action, uint64_t seed)
     : config_(checked(config, observation, action)),
       action_space_(action),
-      deterministic_(config_.policy == "deterministic"),
-      q_critic_(config_.critic == "Q"),
-      squash_(config_.policy == "stochastic" && config_.squash == "tanh" && action.is_box()),
+      deterministic_(config_.policy == Policy::deterministic),
+      q_critic_(config_.critic == Critic::Q),
+      squash_(config_.policy == Policy::stochastic && config_.squash == Squash::tanh &&
+              action.is_box()),
       rng_(seed) {
-  const auto f = activation_named(config_.activation);
-  const auto rule = step_rule_named(config_.optimizer);
+  const auto f = nn_activation(config_.activation);
+  const StepRule rule = config_.optimizer;
   if (deterministic_) {
     mu_.emplace(observation, action, config_.hidden, f, config_.actor_lr, rule, rng_);
     mu_->network().weight(mu_->network().layers() - 1) *= config_.policy_init_scale;

@@ -33,10 +33,10 @@
 #pragma once
 
 #include <optional>
+#include <rl/pg/config.hpp>
 #include <rl/pg/stochastic_policy.hpp>
 #include <rl/pg/value_function.hpp>
 #include <rl/sdk.hpp>
-#include <string>
 #include <vector>
 
 #include "deterministic_policy.hpp"
@@ -44,27 +44,91 @@
 
 namespace rl::pg {
 
-struct ActorCriticConfig {
-  std::vector<int> hidden{64, 64};
-  std::string activation = "tanh";
-  double actor_lr = 1e-3;   // α_θ
-  double critic_lr = 5e-3;  // α_w
-  double gamma = 0.99;
-  std::string policy = "stochastic";  // or "deterministic"
-  std::string critic = "V";           // or "Q"
-  double exploration_noise = 0.1;     // deterministic: σ as a fraction of the box's half-width
-  double entropy_coef = 0.0;          // stochastic: β of an entropy bonus
-  bool discount_gradient = false;     // keep S&B's I = γ^t
-  double log_std_init = 0.0;          // stochastic, box actions: initial log σ
-  std::string optimizer = "adam";     // or "sgd"
-  int64_t update_every = 1;           // stochastic-V: transitions per (batched) step; 1 is online
-  double reward_scale = 1.0;          // c: the agent learns from c R
-  bool q_baseline = false;            // stochastic-Q: weight q̂(S, A) − b(S)
-  std::string squash = "clip";        // stochastic, box actions: "clip" or "tanh"
-  double td_clip = 0.0;               // c > 0: every TD error δ is clipped to [−c, c]
-  double policy_init_scale = 1.0;     // the actor's output weights start this many times smaller
+// The values of `policy`, `critic` and `squash`, in the order of their names.
+enum class Policy { stochastic, deterministic };
+enum class Critic { V, Q };
+enum class Squash { clip, tanh };
+inline constexpr const char* kPolicies[] = {"stochastic", "deterministic", nullptr};
+inline constexpr const char* kCritics[] = {"V", "Q", nullptr};
+inline constexpr const char* kSquashes[] = {"clip", "tanh", nullptr};
 
-  static ActorCriticConfig from(const sdk::Params& params);
+// The hyper-parameters of `actor_critic`: each declared once, in `schema`
+// (the rows shared with reinforce in policy_gradient_rows).
+struct ActorCriticConfig : PolicyGradientParams {
+  double actor_lr;           // α_θ
+  double critic_lr;          // α_w
+  Policy policy;             // stochastic π(a|s) or deterministic μ(s)
+  Critic critic;             // v̂(s) or q̂(s, a)
+  double exploration_noise;  // deterministic: σ as a fraction of the box's half-width
+  int64_t update_every;      // stochastic: transitions per (batched) step; 1 is online
+  double reward_scale;       // c: the agent learns from c R
+  bool q_baseline;           // stochastic-Q: weight q̂(S, A) − b(S)
+  Squash squash;             // stochastic, box actions: clip(u) or the tanh squash
+  double td_clip;            // c > 0: every TD error δ is clipped to [−c, c]
+  double policy_init_scale;  // the actor's output weights start this many times smaller
+
+  static constexpr auto schema = sdk::schema<ActorCriticConfig>(
+      policy_gradient_rows({
+          .hidden = "Widths of the hidden layers of the actor and of the critic; [] makes both "
+                    "linear.",
+          .gamma = "Discount factor of the TD target R + gamma V(S') (no bootstrap at terminal "
+                   "states).",
+          .entropy_coef = "Stochastic policy: weight beta of an entropy bonus beta H(pi(.|S)).",
+          .discount_gradient = "Stochastic policy: scale step t's actor update by I = gamma^t as "
+                               "in S&B's pseudocode.",
+          .log_std_init = "Stochastic policy, box actions: initial log standard deviation of the "
+                          "Gaussian.",
+      }),
+      sdk::param("actor_lr", &ActorCriticConfig::actor_lr, 0.001)
+          .min(0)
+          .doc("Adam step size alpha_theta of the policy (one step per transition)."),
+      sdk::param("critic_lr", &ActorCriticConfig::critic_lr, 0.005)
+          .min(0)
+          .doc("Adam step size alpha_w of the critic (one step per transition)."),
+      sdk::param("policy", &ActorCriticConfig::policy, Policy::stochastic)
+          .choices(kPolicies)
+          .doc("\"stochastic\": softmax or Gaussian pi(a|s) with the log-likelihood gradient; "
+               "\"deterministic\": a = mu(s) with the deterministic policy gradient (box actions "
+               "only)."),
+      sdk::param("critic", &ActorCriticConfig::critic, Critic::V)
+          .choices(kCritics)
+          .doc("\"V\": state values, the TD error is the advantage; \"Q\": action values q(s, "
+               "a). Deterministic with V is refused (it would need the model's ds'/da)."),
+      sdk::param("exploration_noise", &ActorCriticConfig::exploration_noise, 0.1)
+          .min(0)
+          .doc("Deterministic policy: std of the Gaussian noise added to mu(s) in training, as a "
+               "fraction of the action box's half-width."),
+      sdk::param("update_every", &ActorCriticConfig::update_every, 1)
+          .min(1)
+          .doc("Stochastic policy: take one step on the mean of this many one-step updates (or "
+               "fewer at the episode's end); 1 is the fully online algorithm."),
+      sdk::param("reward_scale", &ActorCriticConfig::reward_scale, 1.0)
+          .min(0)
+          .doc("The agent learns from reward_scale * R (the same optimal policies; values of "
+               "order one)."),
+      sdk::param("q_baseline", &ActorCriticConfig::q_baseline, false)
+          .doc("Stochastic-Q: weight the actor's step by q(S, A) - b(S) with b(S) = q(S, greedy "
+               "action) (box) or sum_a pi(a|S) q(S, a) (discrete), a baseline independent of A "
+               "(S&B eq. 13.11)."),
+      sdk::param("squash", &ActorCriticConfig::squash, Squash::clip)
+          .choices(kSquashes)
+          .doc("Stochastic policy, box actions: the Gaussian sample u reaches the environment as "
+               "clip(u) or as low + (tanh u + 1)(high - low)/2 (the squash taken as part of the "
+               "environment)."),
+      sdk::param("td_clip", &ActorCriticConfig::td_clip, 0.0)
+          .min(0)
+          .doc("c > 0: clip every TD error to [-c, c] (the critic descends the Huber loss); 0: no "
+               "clipping."),
+      sdk::param("policy_init_scale", &ActorCriticConfig::policy_init_scale, 1.0)
+          .min(0)
+          .doc("Factor on the actor's output-layer weights after initialisation (small: a policy "
+               "that starts nearly the same in every state)."));
+
+  // Checks each parameter against its row, then what the rows cannot: the
+  // step sizes and scales > 0 and finite, td_clip finite, the layer widths,
+  // update_every > 1 only for a stochastic policy, no deterministic policy
+  // with a V critic; throws sdk::invalid_argument naming the parameter.
+  void validate() const;
 };
 
 class ActorCritic : public sdk::Agent, public sdk::Checkpointable, public sdk::TrainingMetrics {

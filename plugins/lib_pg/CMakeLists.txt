@@ -1,9 +1,10 @@
 # rl::pg — the policy-gradient pieces shared by reinforce and actor_critic: a
 # stochastic policy (softmax or Gaussian), a learned state value, the step
-# rule (Adam or SGD) and the network shapes read from the agents' parameters.
+# rule (Adam or SGD), the network shapes and the parameters both agents share
+# (PolicyGradientParams and their schema rows).
 # A static library, never part of the ABI.
 add_library(rl_pg STATIC
-  src/layers.cpp
+  src/config.cpp
   src/optimizer.cpp
   src/stochastic_policy.cpp
   src/value_function.cpp)

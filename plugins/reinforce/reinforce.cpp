@@ -2,40 +2,16 @@
 
 #include <cmath>
 #include <rl/nn/returns.hpp>
-#include <rl/pg/layers.hpp>
-#include <string>
+#include <utility>
 
 namespace rl::pg {
 
-ReinforceConfig ReinforceConfig::from(const sdk::Params& p) {
-  ReinforceConfig c;
-  c.hidden = hidden_widths(p.ints("hidden"), "reinforce");
-  c.activation = p.string("activation");
-  c.lr = p.real("lr");
-  c.baseline_lr = p.real("baseline_lr");
-  c.gamma = p.real("gamma");
-  c.baseline = p.boolean("baseline");
-  c.entropy_coef = p.real("entropy_coef");
-  c.normalize_returns = p.boolean("normalize_returns");
-  c.discount_gradient = p.boolean("discount_gradient");
-  c.log_std_init = p.real("log_std_init");
-  c.optimizer = p.string("optimizer");
-  return c;
-}
-
 void ReinforceConfig::validate() const {
-  auto positive = [](double x, const char* name) {
+  schema.check(*this, "reinforce");
+  PolicyGradientParams::validate("reinforce");
+  for (const auto& [name, x] : {std::pair{"lr", lr}, std::pair{"baseline_lr", baseline_lr}})
     if (!(x > 0.0) || !std::isfinite(x))
-      throw sdk::invalid_argument(std::string("reinforce: '") + name + "' is " + std::to_string(x) +
-                                  "; it must be a finite number > 0");
-  };
-  positive(lr, "lr");
-  positive(baseline_lr, "baseline_lr");
-  if (!(gamma >= 0.0 && gamma <= 1.0))
-    throw sdk::invalid_argument("reinforce: 'gamma' is " + std::to_string(gamma) +
-                                "; it must lie in [0, 1]");
-  (void)activation_named(activation);
-  (void)step_rule_named(optimizer);
+      sdk::bad_param("reinforce", name, x, "must be a finite number > 0");
 }
 
 namespace {
@@ -52,19 +28,19 @@ const ReinforceConfig& checked(const ReinforceConfig& c, const sdk::Space& obser
 
 Reinforce::Reinforce(const sdk::Params& params, const sdk::Space& observation,
                      const sdk::Space& action, const sdk::Host&, uint64_t seed)
-    : Reinforce(ReinforceConfig::from(params), observation, action, seed) {}
+    : Reinforce(ReinforceConfig::schema.read(params, "reinforce"), observation, action, seed) {}
 
 Reinforce::Reinforce(const ReinforceConfig& config, const sdk::Space& observation,
                      const sdk::Space& action, uint64_t seed)
     : config_(checked(config, observation)),
       rng_(seed),
-      policy_(observation, action, config_.hidden, activation_named(config_.activation), config_.lr,
-              step_rule_named(config_.optimizer), config_.log_std_init, rng_),
+      policy_(observation, action, config_.hidden, nn_activation(config_.activation), config_.lr,
+              config_.optimizer, config_.log_std_init, rng_),
       observation_size_(static_cast<int>(observation.size())),
       raw_size_(policy_.raw_size()) {
   if (config_.baseline)
-    v_.emplace(observation_size_, config_.hidden, activation_named(config_.activation),
-               config_.baseline_lr, step_rule_named(config_.optimizer), rng_);
+    v_.emplace(observation_size_, config_.hidden, nn_activation(config_.activation),
+               config_.baseline_lr, config_.optimizer, rng_);
   raw_now_.resize(static_cast<size_t>(raw_size_));
   last_state_.resize(static_cast<size_t>(observation_size_));
 }

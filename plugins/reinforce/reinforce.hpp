@@ -13,28 +13,50 @@
 
 #include <memory>
 #include <optional>
+#include <rl/pg/config.hpp>
 #include <rl/pg/stochastic_policy.hpp>
 #include <rl/pg/value_function.hpp>
 #include <rl/sdk.hpp>
-#include <string>
 #include <vector>
 
 namespace rl::pg {
 
-struct ReinforceConfig {
-  std::vector<int> hidden{64, 64};
-  std::string activation = "tanh";
-  double lr = 1e-3;           // α_θ
-  double baseline_lr = 1e-3;  // α_w
-  double gamma = 0.99;
-  bool baseline = false;
-  double entropy_coef = 0.0;       // β: bonus β H(π(·|S_t)) added to the objective
-  bool normalize_returns = false;  // standardise δ over the episode before the step
-  bool discount_gradient = false;  // keep S&B's γ^t factor
-  double log_std_init = 0.0;       // box actions: the Gaussian's initial log σ
-  std::string optimizer = "adam";  // or "sgd"
+// The hyper-parameters of `reinforce`: each declared once, in `schema` (the
+// rows shared with actor_critic in policy_gradient_rows).
+struct ReinforceConfig : PolicyGradientParams {
+  double lr;               // α_θ
+  double baseline_lr;      // α_w
+  bool baseline;           // learn v̂(S_t) and subtract it from G_t
+  bool normalize_returns;  // standardise δ over the episode before the step
 
-  static ReinforceConfig from(const sdk::Params& params);
+  static constexpr auto schema = sdk::schema<ReinforceConfig>(
+      policy_gradient_rows({
+          .hidden = "Widths of the hidden layers of the policy (and of the baseline); [] is a "
+                    "linear policy.",
+          .gamma = "Discount factor of the returns G_t.",
+          .entropy_coef = "Weight beta of an entropy bonus beta H(pi(.|S_t)) added to the "
+                          "objective.",
+          .discount_gradient = "Multiply step t's gradient by gamma^t as in S&B's pseudocode "
+                               "(usually left out).",
+          .log_std_init = "Box actions: initial log standard deviation of the Gaussian policy "
+                          "(learned afterwards).",
+      }),
+      sdk::param("lr", &ReinforceConfig::lr, 0.002)
+          .min(0)
+          .doc("Adam step size alpha_theta of the policy."),
+      sdk::param("baseline_lr", &ReinforceConfig::baseline_lr, 0.01)
+          .min(0)
+          .doc("Adam step size alpha_w of the state-value baseline."),
+      sdk::param("baseline", &ReinforceConfig::baseline, false)
+          .doc("Subtract a learned state value v(S_t) from G_t (REINFORCE with baseline, S&B "
+               "13.4)."),
+      sdk::param("normalize_returns", &ReinforceConfig::normalize_returns, false)
+          .doc("Standardise the episode's weights G_t (or G_t - v(S_t)) to mean 0, std 1 before "
+               "the step."));
+
+  // Checks each parameter against its row, then what the rows cannot: the
+  // step sizes > 0 and finite, the layer widths; throws sdk::invalid_argument
+  // naming the parameter.
   void validate() const;
 };
 

@@ -12,6 +12,9 @@
 
 using rl::pg::ActorCritic;
 using rl::pg::ActorCriticConfig;
+using rl::pg::Critic;
+using rl::pg::Policy;
+using rl::pg::Squash;
 using rl::sdk::Space;
 
 namespace {
@@ -31,8 +34,8 @@ double value_loss_after(ActorCritic& agent, const std::vector<double>& s,
 }
 
 // Explored actions of a wide Gaussian (σ = e) at one state: how many are exactly ±1.
-int boundary_actions(const std::string& squash) {
-  ActorCriticConfig c;
+int boundary_actions(Squash squash) {
+  ActorCriticConfig c = ActorCriticConfig::schema.defaults();
   c.hidden = {8};
   c.log_std_init = 1.0;
   c.squash = squash;
@@ -55,13 +58,13 @@ int boundary_actions(const std::string& squash) {
 TEST_CASE(
     "actor_critic: squash = tanh keeps every sample inside the box, clip piles them on its edges") {
   // P(|u| > 1) for u ~ N(μ, e²) is above 0.7: clipping puts most samples on ±1, tanh none.
-  REQUIRE(boundary_actions("clip") > 100);
-  REQUIRE(boundary_actions("tanh") == 0);
+  REQUIRE(boundary_actions(Squash::clip) > 100);
+  REQUIRE(boundary_actions(Squash::tanh) == 0);
 }
 
 TEST_CASE("actor_critic: the critic learns from reward_scale * R, and td_clip bounds delta") {
   const std::vector<double> s = {0.1, 0.2}, s_next = {0.4, -0.3};
-  ActorCriticConfig c;
+  ActorCriticConfig c = ActorCriticConfig::schema.defaults();
   c.hidden = {8};
   c.gamma = 0.9;
   ActorCritic probe(c, Space::box(2, -5, 5), Space::discrete(2), 3);
@@ -82,11 +85,11 @@ TEST_CASE("actor_critic: the critic learns from reward_scale * R, and td_clip bo
 
 TEST_CASE(
     "actor_critic: policy_init_scale starts from a policy that is nearly the same everywhere") {
-  for (const char* policy : {"stochastic", "deterministic"}) {
-    INFO(policy);
-    ActorCriticConfig c;
+  for (Policy policy : {Policy::stochastic, Policy::deterministic}) {
+    INFO(rl::pg::kPolicies[static_cast<int>(policy)]);
+    ActorCriticConfig c = ActorCriticConfig::schema.defaults();
     c.policy = policy;
-    c.critic = "Q";
+    c.critic = Critic::Q;
     auto spread = [&](double scale) {
       c.policy_init_scale = scale;
       ActorCritic agent(c, Space::box(2, -5, 5), Space::box(1, -1, 1), 9);
@@ -118,15 +121,15 @@ TEST_CASE("actor_critic stochastic-Q with the baseline and tanh squashing steers
   // doing nothing -10). Required: better than -1.5 for 7 of 8 seeds.
   int passed = 0;
   for (uint64_t seed = 1; seed <= 8; ++seed) {
-    ActorCriticConfig c;
+    ActorCriticConfig c = ActorCriticConfig::schema.defaults();
     c.hidden = {32, 32};
-    c.critic = "Q";
+    c.critic = Critic::Q;
     c.actor_lr = 3e-5;
     c.critic_lr = 3e-3;
     c.gamma = 0.9;
     c.log_std_init = -1.0;
     c.q_baseline = true;
-    c.squash = "tanh";
+    c.squash = Squash::tanh;
     rl::test::PointMass env;
     ActorCritic agent(c, env.observation_space(), env.action_space(), seed);
     rl::test::train(env, agent, seed, 600);

@@ -18,16 +18,19 @@
 
 using rl::pg::ActorCritic;
 using rl::pg::ActorCriticConfig;
+using rl::pg::Critic;
+using rl::pg::Policy;
+using rl::pg::Squash;
 using rl::sdk::Space;
 
 namespace {
 
 // Deterministic-Q on the point mass.
 ActorCriticConfig point_mass_config() {
-  ActorCriticConfig c;
+  ActorCriticConfig c = ActorCriticConfig::schema.defaults();
   c.hidden = {32, 32};
-  c.policy = "deterministic";
-  c.critic = "Q";
+  c.policy = Policy::deterministic;
+  c.critic = Critic::Q;
   c.actor_lr = 3e-5;
   c.critic_lr = 1e-2;
   c.gamma = 0.95;
@@ -61,17 +64,17 @@ rl::test::ParamList abi_params(const char* policy, const char* critic) {
 }  // namespace
 
 TEST_CASE("actor_critic: deterministic-V is refused, saying it needs the model's ds'/da") {
-  ActorCriticConfig c;
-  c.policy = "deterministic";
-  c.critic = "V";
+  ActorCriticConfig c = ActorCriticConfig::schema.defaults();
+  c.policy = Policy::deterministic;
+  c.critic = Critic::V;
   REQUIRE_THROWS_WITH(ActorCritic(c, Space::box(1, -2, 2), Space::box(1, -1, 1), 1),
                       Catch::Contains("ds'/da") && Catch::Contains("critic = \"Q\""));
 }
 
 TEST_CASE("actor_critic: a deterministic policy needs box actions") {
-  ActorCriticConfig c;
-  c.policy = "deterministic";
-  c.critic = "Q";
+  ActorCriticConfig c = ActorCriticConfig::schema.defaults();
+  c.policy = Policy::deterministic;
+  c.critic = Critic::Q;
   REQUIRE_THROWS_WITH(ActorCritic(c, Space::box(4, -5, 5), Space::discrete(2), 1),
                       Catch::Contains("box action space") && Catch::Contains("n = 2"));
   REQUIRE_THROWS_WITH(ActorCritic(c, Space::box(1, -2, 2), Space::box(1, -INFINITY, INFINITY), 1),
@@ -79,9 +82,9 @@ TEST_CASE("actor_critic: a deterministic policy needs box actions") {
 }
 
 TEST_CASE("actor_critic: update_every > 1 is offered for stochastic policies only") {
-  ActorCriticConfig c;
-  c.policy = "deterministic";
-  c.critic = "Q";
+  ActorCriticConfig c = ActorCriticConfig::schema.defaults();
+  c.policy = Policy::deterministic;
+  c.critic = Critic::Q;
   c.update_every = 4;
   REQUIRE_THROWS_WITH(ActorCritic(c, Space::box(4, -5, 5), Space::discrete(2), 1),
                       Catch::Contains("'update_every'") && Catch::Contains("4"));
@@ -105,7 +108,7 @@ static double one_transition_value_loss(ActorCritic& agent, const std::vector<do
 TEST_CASE("actor_critic: no bootstrap after a terminal state, bootstrap after a truncation") {
   const std::vector<double> s = {0.1, 0.2}, s_next = {0.4, -0.3};
   const double r = 0.7, gamma = 0.9;
-  ActorCriticConfig c;
+  ActorCriticConfig c = ActorCriticConfig::schema.defaults();
   c.hidden = {8};
   c.gamma = gamma;
   for (bool terminated : {true, false}) {
@@ -118,7 +121,7 @@ TEST_CASE("actor_critic: no bootstrap after a terminal state, bootstrap after a 
             Approx(0.5 * delta * delta).epsilon(1e-12));
   }
   // Critic Q at a terminal S': δ = r − q̂(S, A) whatever A was.
-  c.critic = "Q";
+  c.critic = Critic::Q;
   ActorCritic agent(c, Space::box(2, -5, 5), Space::discrete(2), 3);
   const double q0 = agent.critic_value(s, std::vector<double>{0.0});
   const double q1 = agent.critic_value(s, std::vector<double>{1.0});
@@ -147,9 +150,9 @@ TEST_CASE("actor_critic stochastic-Q learns the better arm of a two-armed bandit
   // Budget: 300 one-step episodes, seeds 1-3. The actor follows q(S, A) grad ln pi(A|S);
   // a wrong sign or a critic that does not learn leaves pi(arm 1) at 0.5 or below.
   for (uint64_t seed = 1; seed <= 3; ++seed) {
-    ActorCriticConfig c;
+    ActorCriticConfig c = ActorCriticConfig::schema.defaults();
     c.hidden = {8};
-    c.critic = "Q";
+    c.critic = Critic::Q;
     c.actor_lr = 0.01;
     c.critic_lr = 0.01;
     rl::test::TwoArmedBandit env;
@@ -173,9 +176,9 @@ TEST_CASE("actor_critic stochastic-Q with a Gaussian policy steers the point mas
   // Required: better than -5 for 4 of 8 seeds.
   int passed = 0;
   for (uint64_t seed = 1; seed <= 8; ++seed) {
-    ActorCriticConfig c;
+    ActorCriticConfig c = ActorCriticConfig::schema.defaults();
     c.hidden = {32, 32};
-    c.critic = "Q";
+    c.critic = Critic::Q;
     c.actor_lr = 3e-4;
     c.critic_lr = 3e-3;
     c.gamma = 0.9;
@@ -193,20 +196,29 @@ TEST_CASE("actor_critic stochastic-Q with a Gaussian policy steers the point mas
 namespace {
 
 struct Variant {
-  const char* policy;
-  const char* critic;
+  Policy policy;
+  Critic critic;
   bool box;
   int64_t update_every = 1;
   bool driving_options = false;  // the options of the driving scenarios
 };
+constexpr Policy kStochastic = Policy::stochastic, kDeterministic = Policy::deterministic;
 constexpr Variant kVariants[] = {
-    {"stochastic", "V", false},         {"stochastic", "Q", false},
-    {"stochastic", "V", true},          {"stochastic", "Q", true},
-    {"deterministic", "Q", true},       {"stochastic", "V", false, 4},
-    {"stochastic", "Q", true, 4, true}, {"deterministic", "Q", true, 1, true}};
+    {kStochastic, Critic::V, false},         {kStochastic, Critic::Q, false},
+    {kStochastic, Critic::V, true},          {kStochastic, Critic::Q, true},
+    {kDeterministic, Critic::Q, true},       {kStochastic, Critic::V, false, 4},
+    {kStochastic, Critic::Q, true, 4, true}, {kDeterministic, Critic::Q, true, 1, true}};
+
+// "stochastic-V (box), update_every 1", for the messages.
+std::string variant_name(const Variant& k) {
+  return std::string(rl::pg::kPolicies[static_cast<int>(k.policy)]) + "-" +
+         rl::pg::kCritics[static_cast<int>(k.critic)] + (k.box ? " (box)" : " (discrete)") +
+         ", update_every " + std::to_string(k.update_every) +
+         (k.driving_options ? ", driving options" : "");
+}
 
 ActorCriticConfig small_config(const Variant& k) {
-  ActorCriticConfig c;
+  ActorCriticConfig c = ActorCriticConfig::schema.defaults();
   c.hidden = {16};
   c.policy = k.policy;
   c.critic = k.critic;
@@ -214,7 +226,7 @@ ActorCriticConfig small_config(const Variant& k) {
   if (k.driving_options) {
     c.reward_scale = 0.1;
     c.td_clip = 1.0;
-    c.squash = "tanh";
+    c.squash = Squash::tanh;
     c.q_baseline = true;
     c.policy_init_scale = 0.01;
   }
@@ -229,8 +241,7 @@ ActorCriticConfig small_config(const Variant& k) {
 TEST_CASE("actor_critic: same seed, same returns, save-load-save gives the same bytes",
           "[determinism]") {
   for (const Variant& k : kVariants) {
-    INFO(k.policy << "-" << k.critic << (k.box ? " (box)" : " (discrete)") << ", update_every "
-                  << k.update_every << (k.driving_options ? ", driving options" : ""));
+    INFO(variant_name(k));
     const ActorCriticConfig c = small_config(k);
     rl::cartpole::CartPole cartpole;
     rl::test::PointMass point;
@@ -254,8 +265,7 @@ TEST_CASE("actor_critic: same seed, same returns, save-load-save gives the same 
 // continue with the same 4 episodes and end with the same bytes.
 TEST_CASE("actor_critic: a run resumed from a checkpoint continues bit for bit", "[determinism]") {
   for (const Variant& k : kVariants) {
-    INFO(k.policy << "-" << k.critic << (k.box ? " (box)" : " (discrete)") << ", update_every "
-                  << k.update_every << (k.driving_options ? ", driving options" : ""));
+    INFO(variant_name(k));
     const ActorCriticConfig c = small_config(k);
     rl::cartpole::CartPole cartpole;
     rl::test::PointMass point;

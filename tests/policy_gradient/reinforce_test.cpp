@@ -20,9 +20,9 @@ namespace {
 // The CartPole setting of the learning test and of
 // scenarios/policy_gradient/reinforce_baseline_cartpole.toml.
 ReinforceConfig cartpole_config() {
-  ReinforceConfig c;
+  ReinforceConfig c = ReinforceConfig::schema.defaults();
   c.hidden = {64, 64};
-  c.activation = "tanh";
+  c.activation = rl::pg::Activation::tanh;
   c.baseline = true;
   c.lr = 0.004;
   c.baseline_lr = 0.02;
@@ -36,7 +36,7 @@ TEST_CASE("reinforce: learns the better arm of a two-armed bandit") {
   // Budget: 150 one-step episodes, lr 0.01, seeds 1-3, with and without baseline.
   for (bool baseline : {false, true}) {
     for (uint64_t seed = 1; seed <= 3; ++seed) {
-      ReinforceConfig c;
+      ReinforceConfig c = ReinforceConfig::schema.defaults();
       c.hidden = {8};
       c.lr = 0.01;
       c.baseline = baseline;
@@ -115,7 +115,7 @@ TEST_CASE("reinforce: a checkpoint of other parameters is refused") {
 
 TEST_CASE("reinforce: bad parameters are refused with the name, the value and what is allowed") {
   rl::cartpole::CartPole env;
-  ReinforceConfig c;
+  ReinforceConfig c = ReinforceConfig::schema.defaults();
   c.lr = 0.0;
   REQUIRE_THROWS_WITH(Reinforce(c, env.observation_space(), env.action_space(), 1),
                       Catch::Contains("'lr'") && Catch::Contains("> 0"));
@@ -135,9 +135,9 @@ TEST_CASE("reinforce: bad parameters are refused with the name, the value and wh
   REQUIRE_THROWS_WITH(Reinforce(rl::sdk::Params(&params), env.observation_space(),
                                 env.action_space(), rl::sdk::Host(nullptr), 1),
                       Catch::Contains("'hidden'") && Catch::Contains("0"));
-  REQUIRE_THROWS_WITH(
-      Reinforce(ReinforceConfig{}, rl::sdk::Space::discrete(4), env.action_space(), 1),
-      Catch::Contains("observation"));
+  REQUIRE_THROWS_WITH(Reinforce(ReinforceConfig::schema.defaults(), rl::sdk::Space::discrete(4),
+                                env.action_space(), 1),
+                      Catch::Contains("observation"));
 }
 
 TEST_CASE("reinforce: through the C ABI") {

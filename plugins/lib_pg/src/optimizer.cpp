@@ -2,13 +2,6 @@
 
 namespace rl::pg {
 
-StepRule step_rule_named(const std::string& name, const char* parameter) {
-  if (name == "adam") return StepRule::adam;
-  if (name == "sgd") return StepRule::sgd;
-  throw sdk::invalid_argument(std::string("'") + parameter + "' is \"" + name +
-                              "\"; allowed: \"adam\", \"sgd\"");
-}
-
 Optimizer::Optimizer(StepRule rule, nn::Index parameter_count, double alpha)
     : rule_(rule), alpha_(alpha) {
   if (rule_ == StepRule::adam) adam_ = nn::Adam<double>(parameter_count, alpha);

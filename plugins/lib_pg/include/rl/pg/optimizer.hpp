@@ -5,14 +5,11 @@
 
 #include <rl/nn/adam.hpp>
 #include <rl/sdk.hpp>
-#include <string>
 
 namespace rl::pg {
 
+// The `optimizer` parameter's values, in the order of kStepRules ("adam", "sgd").
 enum class StepRule { adam, sgd };
-
-// "adam" or "sgd"; anything else is refused naming `parameter`.
-StepRule step_rule_named(const std::string& name, const char* parameter = "optimizer");
 
 class Optimizer {
  public:
