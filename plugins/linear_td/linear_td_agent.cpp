@@ -1,16 +1,29 @@
 #include "linear_td_agent.hpp"
 
+#include <cmath>
+#include <rl/features/fourier_basis.hpp>
+
 #include "make_features.hpp"
 #include "semi_gradient_q_learning.hpp"
 #include "semi_gradient_sarsa.hpp"
 
-#include <rl/features/fourier_basis.hpp>
-
-#include <cmath>
-
 namespace rl::linear_td {
 
 namespace {
+
+// The Config from the parameters, checked; the values it leaves unused are
+// logged through `host`.
+Config read_config(const sdk::Params& params, const sdk::Host& host) {
+  Config c = Config::schema.read(params, "linear_td");
+  c.validate();
+  c.log_unused(host);
+  return c;
+}
+
+const Config& validated(const Config& c) {
+  c.validate();
+  return c;
+}
 
 size_t check_action_space(const sdk::Space& action) {
   if (!action.is_discrete())
@@ -22,11 +35,11 @@ size_t check_action_space(const sdk::Space& action) {
 
 LinearTdAgent::LinearTdAgent(const sdk::Params& params, const sdk::Space& observation,
                              const sdk::Space& action, const sdk::Host& host, uint64_t seed)
-    : LinearTdAgent(parse_config(params, host), observation, action, seed) {}
+    : LinearTdAgent(read_config(params, host), observation, action, seed) {}
 
 LinearTdAgent::LinearTdAgent(const Config& config, const sdk::Space& observation,
                              const sdk::Space& action, uint64_t seed)
-    : config_(config),
+    : config_(validated(config)),
       actions_(check_action_space(action)),
       features_(make_features(config_, observation)),
       q_(features_->dimension(), actions_, config_.initial_weight),
@@ -35,9 +48,11 @@ LinearTdAgent::LinearTdAgent(const Config& config, const sdk::Space& observation
     q_.set_feature_rates(static_cast<const features::FourierBasis&>(*features_).step_rates());
   if (config_.method == Method::Lstd) {
     if (features_->dimension() > 4096)
-      throw sdk::invalid_argument("linear_td: method = 'lstd' keeps a d×d matrix, and these "
-                                  "features have d = " + std::to_string(features_->dimension()) +
-                                  "; use at most 4096 features (fewer tiles, or hash_size)");
+      throw sdk::invalid_argument(
+          "linear_td: method = 'lstd' keeps a d×d matrix, and these "
+          "features have d = " +
+          std::to_string(features_->dimension()) +
+          "; use at most 4096 features (fewer tiles, or hash_size)");
     lstd_.emplace(features_->dimension(), config_.lstd_regularizer);
   }
 }
@@ -93,14 +108,14 @@ void LinearTdAgent::observe(const sdk::Transition& t) {
       break;
     }
     case Method::QLearning:
-      td_error = semi_gradient_q_learning(q_, config_.step_size(), config_.gamma, x_, a_,
-                                          t.reward, x_next_, terminal);
+      td_error = semi_gradient_q_learning(q_, config_.step_size(), config_.gamma, x_, a_, t.reward,
+                                          x_next_, terminal);
       break;
     case Method::Lstd: {
       const auto d = features_->dimension();
       const Eigen::VectorXd x = x_.dense(d), x_next = x_next_.dense(d);
-      td_error = t.reward + (terminal ? 0.0 : config_.gamma * x_next.dot(lstd_->w())) -
-                 x.dot(lstd_->w());
+      td_error =
+          t.reward + (terminal ? 0.0 : config_.gamma * x_next.dot(lstd_->w())) - x.dot(lstd_->w());
       lstd_->update(x, t.reward, x_next, terminal, config_.gamma);
       break;
     }
@@ -121,8 +136,7 @@ void LinearTdAgent::end_episode(rl_episode_end_t) {
 
 double LinearTdAgent::value(std::span<const double> observation) const {
   features_->compute(observation, scratch_);
-  if (config_.method == Method::Lstd)
-    return scratch_.dense(features_->dimension()).dot(lstd_->w());
+  if (config_.method == Method::Lstd) return scratch_.dense(features_->dimension()).dot(lstd_->w());
   return q_.max_q(scratch_);
 }
 

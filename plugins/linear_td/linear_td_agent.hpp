@@ -8,22 +8,21 @@
 // truncation the episode ends with that bootstrapped update.
 #pragma once
 
-#include "config.hpp"
-
+#include <memory>
+#include <optional>
 #include <rl/features/feature_vector.hpp>
 #include <rl/features/incremental_lstd.hpp>
 #include <rl/features/linear_q.hpp>
 #include <rl/sdk.hpp>
 
-#include <memory>
-#include <optional>
+#include "config.hpp"
 
 namespace rl::linear_td {
 
 class LinearTdAgent : public sdk::Agent, public sdk::Checkpointable, public sdk::TrainingMetrics {
  public:
-  LinearTdAgent(const sdk::Params& params, const sdk::Space& observation,
-                const sdk::Space& action, const sdk::Host& host, uint64_t seed);
+  LinearTdAgent(const sdk::Params& params, const sdk::Space& observation, const sdk::Space& action,
+                const sdk::Host& host, uint64_t seed);
   LinearTdAgent(const Config& config, const sdk::Space& observation, const sdk::Space& action,
                 uint64_t seed);
 
@@ -44,7 +43,7 @@ class LinearTdAgent : public sdk::Agent, public sdk::Checkpointable, public sdk:
   const features::LinearQ& q() const { return q_; }
   // LSTD: v̂(s) = w · x(s); control: max_a q̂(s, a).
   double value(std::span<const double> observation) const;
-  double epsilon() const { return config_.epsilon.at(episodes_); }
+  double epsilon() const { return config_.schedule().at(episodes_); }
 
  private:
   size_t epsilon_greedy(const features::FeatureVector& x);

@@ -2,40 +2,38 @@
 // Car (S&B §10.1, figures 10.1–10.2), Q-learning too; LSTD evaluation agrees
 // with batch LSTD on the same data; same seed → same weights; checkpoints
 // resume exactly; the C ABI refuses bad parameters with clear messages.
-#include "linear_td_agent.hpp"
-#include "mountain_car.hpp"
-
-#include <rl/features/batch_lstd.hpp>
-#include <rl/features/polynomial_basis.hpp>
-
-#include <catch2/catch.hpp>
-
 #include <dlfcn.h>
 
+#include <catch2/catch.hpp>
 #include <cstring>
+#include <rl/features/batch_lstd.hpp>
+#include <rl/features/polynomial_basis.hpp>
 #include <string>
 #include <vector>
 
+#include "linear_td_agent.hpp"
+#include "mountain_car.hpp"
+
+using Catch::Matchers::Contains;
 using rl::linear_td::Config;
 using rl::linear_td::FeatureKind;
 using rl::linear_td::LinearTdAgent;
 using rl::linear_td::Method;
 using rl::mountain_car::MountainCar;
-using Catch::Matchers::Contains;
 
 namespace {
 
 // S&B figure 10.1's agent: 8 tilings of 8 × 8 tiles, α = 0.5/8, ε = 0,
 // γ = 1, zero (optimistic) weights.
 Config sutton_barto_sarsa() {
-  Config c;
+  Config c = Config::schema.defaults();
   c.method = Method::Sarsa;
   c.features = FeatureKind::Tile;
   c.tilings = 8;
   c.tiles = {8};
   c.alpha = 0.5;  // applied as 0.5 / 8 per tiling
   c.gamma = 1.0;
-  c.epsilon.epsilon = 0.0;
+  c.epsilon = 0.0;
   c.initial_weight = 0.0;
   return c;
 }
@@ -159,15 +157,15 @@ TEST_CASE("SARSA with the dense bases (Fourier, RBF) learns on Mountain Car too"
       reached += r.reached_goal ? 1 : 0;
     }
   }
-  INFO((family == 0 ? "Fourier" : "RBF") << ": first 100 episodes " << first100
-                                         << " steps, last 100 " << last100 << ", " << reached
-                                         << " of the last 100 reached the goal");
+  INFO((family == 0 ? "Fourier" : "RBF")
+       << ": first 100 episodes " << first100 << " steps, last 100 " << last100 << ", " << reached
+       << " of the last 100 reached the goal");
   REQUIRE(reached >= 50);
 }
 
 TEST_CASE("linear_td: same seed, same weights, another seed, other weights") {
   Config c = sutton_barto_sarsa();
-  c.epsilon.epsilon = 0.1;
+  c.epsilon = 0.1;
   LinearTdAgent a(c, kObs, kAct, 9), b(c, kObs, kAct, 9), other(c, kObs, kAct, 10);
   MountainCar env;
   train(env, a, 20, 0);
@@ -181,9 +179,9 @@ TEST_CASE("linear_td: a checkpoint resumes exactly (weights, generator, counters
   for (Method method : {Method::Sarsa, Method::Lstd}) {
     Config c = sutton_barto_sarsa();
     c.method = method;
-    c.epsilon.epsilon = 0.2;
-    c.epsilon.kind = rl::linear_td::EpsilonScheduleKind::Exponential;
-    c.epsilon.decay = 0.9;
+    c.epsilon = 0.2;
+    c.epsilon_schedule = rl::linear_td::EpsilonScheduleKind::Exponential;
+    c.epsilon_decay = 0.9;
     if (method == Method::Lstd) {
       c.features = FeatureKind::Polynomial;
       c.order = 2;
@@ -227,15 +225,15 @@ TEST_CASE("linear_td: a checkpoint resumes exactly (weights, generator, counters
 TEST_CASE("linear_td lstd: the agent's incremental LSTD equals batch LSTD on the same data") {
   // The agent evaluates the uniformly random policy with polynomial features
   // of order 2 (d = 9). The same transitions are fed to a batch LSTD.
-  Config c;
+  Config c = Config::schema.defaults();
   c.method = Method::Lstd;
   c.features = FeatureKind::Polynomial;
   c.order = 2;
   c.gamma = 0.99;
   c.lstd_regularizer = 1e-3;
   LinearTdAgent agent(c, kObs, kAct, 3);
-  const rl::features::PolynomialBasis basis(
-      rl::features::BoxNormalizer({-1.2, -0.07}, {0.6, 0.07}), 2);
+  const rl::features::PolynomialBasis basis(rl::features::BoxNormalizer({-1.2, -0.07}, {0.6, 0.07}),
+                                            2);
   rl::features::BatchLSTD batch(basis.dimension(), 1e-3);
   MountainCar env;
   rl::features::FeatureVector x, xn;
@@ -246,8 +244,8 @@ TEST_CASE("linear_td lstd: the agent's incremental LSTD equals batch LSTD on the
     while (true) {
       agent.act(obs, true, action);
       const auto r = env.step(action, next);
-      agent.observe({std::span<const double>(action, 1), r.reward,
-                     std::span<const double>(next, 2), r.terminated, r.truncated});
+      agent.observe({std::span<const double>(action, 1), r.reward, std::span<const double>(next, 2),
+                     r.terminated, r.truncated});
       basis.compute(obs, x);
       basis.compute(next, xn);
       batch.add(x.dense(9), r.reward, xn.dense(9), r.terminated, 0.99);
@@ -257,7 +255,8 @@ TEST_CASE("linear_td lstd: the agent's incremental LSTD equals batch LSTD on the
     agent.end_episode(RL_EPISODE_TRUNCATED);
   }
   const Eigen::VectorXd w = batch.solve();
-  for (const auto& s : std::vector<std::array<double, 2>>{{-0.5, 0.0}, {-1.0, 0.03}, {0.2, -0.05}}) {
+  for (const auto& s :
+       std::vector<std::array<double, 2>>{{-0.5, 0.0}, {-1.0, 0.03}, {0.2, -0.05}}) {
     basis.compute(s, x);
     REQUIRE(agent.value(s) == Approx(x.dense(9).dot(w)).epsilon(1e-8));
   }
@@ -374,7 +373,8 @@ struct Library {
   explicit Library(const std::string& path) {
     handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
     REQUIRE(handle != nullptr);
-    const auto* entry = static_cast<const rl_plugin_entry_t*>(dlsym(handle, RL_PLUGIN_ENTRY_SYMBOL));
+    const auto* entry =
+        static_cast<const rl_plugin_entry_t*>(dlsym(handle, RL_PLUGIN_ENTRY_SYMBOL));
     REQUIRE(entry != nullptr);
     REQUIRE(entry->abi_version.major == RL_ABI_VERSION_MAJOR);
     factory = static_cast<const rl_plugin_factory_t*>(entry->get_factory(RL_PLUGIN_FACTORY_ID));
@@ -446,9 +446,9 @@ TEST_CASE("linear_td through the C ABI: learns, and refuses bad parameters clear
                                &err) == RL_STATUS_OK);
     REQUIRE(steps <= 200);
     REQUIRE(metrics->metrics(agent, m, 8, &count, &err) == RL_STATUS_OK);
-    REQUIRE(m[1].value == 1.0);                          // episodes
-    REQUIRE(m[2].value == static_cast<double>(steps));   // steps
-    REQUIRE(m[5].value > 0.0);                           // weight_norm: it learned something
+    REQUIRE(m[1].value == 1.0);                         // episodes
+    REQUIRE(m[2].value == static_cast<double>(steps));  // steps
+    REQUIRE(m[5].value > 0.0);                          // weight_norm: it learned something
     rl_metric_t em[4];
     REQUIRE(env->episode_metrics(env, em, 4, &count, &err) == RL_STATUS_OK);
     REQUIRE(std::string(em[0].name) == "success");
@@ -474,7 +474,7 @@ TEST_CASE("linear_td through the C ABI: learns, and refuses bad parameters clear
     rl_agent_t* agent = nullptr;
     rl_error_t err{};
     REQUIRE(create(p, &agent, &err) == RL_STATUS_INVALID_ARGUMENT);
-    REQUIRE_THAT(err.message, Contains("epsilon_decay = 1.5") && Contains("<= 1"));
+    REQUIRE_THAT(err.message, Contains("'epsilon_decay' = 1.5") && Contains("<= 1"));
   }
 
   SECTION("tiles with the wrong number of entries") {
