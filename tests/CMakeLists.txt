@@ -34,10 +34,13 @@ endfunction()
 
 # tests/support: what the tests share, built on the host library
 # (#include <support/...>).
-add_library(rl_test_support INTERFACE)
+add_library(rl_test_support STATIC
+  support/checkpoint.cpp support/episodes.cpp support/param_builder.cpp support/plugins.cpp
+  support/test_host.cpp)
 add_library(rl::test_support ALIAS rl_test_support)
-target_include_directories(rl_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(rl_test_support INTERFACE rl::host)
+target_include_directories(rl_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(rl_test_support PUBLIC rl::host)
+target_compile_definitions(rl_test_support PRIVATE RL_PLUGIN_DIR="${RL_PLUGIN_OUTPUT_DIR}")
 
 file(GLOB rl_test_dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
 list(SORT rl_test_dirs)
