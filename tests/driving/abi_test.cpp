@@ -2,55 +2,35 @@
 // symbol, the factory, descriptors with a shared vehicle schema, create with
 // parameters, call order, errors as values, determinism, extensions, and a
 // whole LQR episode driven through the function pointers.
-#include "c_params.hpp"
-
 #include <rl/plugin.h>
 
 #include <catch2/catch.hpp>
-
-#include <dlfcn.h>
-
 #include <cmath>
 #include <cstring>
+#include <rl/sdk/streams.hpp>
 #include <string>
+#include <support/plugins.hpp>
 #include <vector>
 
 namespace {
 
+// The one plugin of a built library, loaded by the host's loader.
 struct Library {
-  void* handle;
+  rl::test::Plugin plugin;
   const rl_plugin_factory_t* factory;
 
-  explicit Library(const char* file) {
-    const std::string path = std::string(RL_PLUGIN_DIR) + "/" + file;
-    handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
-    if (handle == nullptr) FAIL(dlerror());
-    const auto* entry = static_cast<const rl_plugin_entry_t*>(dlsym(handle, RL_PLUGIN_ENTRY_SYMBOL));
-    REQUIRE(entry != nullptr);
-    REQUIRE(entry->abi_version.major == RL_ABI_VERSION_MAJOR);
-    factory = static_cast<const rl_plugin_factory_t*>(entry->get_factory(RL_PLUGIN_FACTORY_ID));
-    REQUIRE(factory != nullptr);
-    REQUIRE(entry->get_factory("something.else") == nullptr);
+  Library(const char* file, const char* id) : plugin(file, id), factory(plugin.factory()) {
+    const rl::host::PluginLibrary& lib = *plugin.ref().library;
+    REQUIRE(lib.abi_version().major == RL_ABI_VERSION_MAJOR);
     REQUIRE(factory->count(factory) == 1);
   }
-  ~Library() { dlclose(handle); }
-  const rl_plugin_descriptor_t& descriptor() const { return *factory->descriptor(factory, 0); }
-};
-
-struct Env {
-  rl_env_t* env = nullptr;
-  Env(const Library& lib, rl::test::CParams& params) {
-    rl_error_t err{};
-    REQUIRE(lib.factory->create_env(lib.factory, "driving", params.get(), nullptr, &env, &err) ==
-            RL_STATUS_OK);
-  }
-  ~Env() { env->destroy(env); }
+  const rl_plugin_descriptor_t& descriptor() const { return plugin.descriptor(); }
 };
 
 }  // namespace
 
 TEST_CASE("driving and lqr: descriptors share the vehicle schema") {
-  const Library driving("librl_driving.so"), lqr("librl_lqr.so");
+  const Library driving("librl_driving.so", "driving"), lqr("librl_lqr.so", "lqr");
   const auto& d = driving.descriptor();
   const auto& a = lqr.descriptor();
   REQUIRE(std::string(d.id) == "driving");
@@ -75,10 +55,9 @@ TEST_CASE("driving and lqr: descriptors share the vehicle schema") {
 }
 
 TEST_CASE("driving through the ABI: spaces, call order, bad input, determinism, PNG") {
-  const Library lib("librl_driving.so");
-  rl::test::CParams params(lib.descriptor());
-  Env e(lib, params);
-  rl_env_t* env = e.env;
+  const Library lib("librl_driving.so", "driving");
+  const auto handle = lib.plugin.env();
+  const rl_env_t* env = handle.get();
   rl_error_t err{};
   rl_space_t obs_space{}, act_space{};
   REQUIRE(env->observation_space(env, &obs_space, &err) == RL_STATUS_OK);
@@ -120,55 +99,39 @@ TEST_CASE("driving through the ABI: spaces, call order, bad input, determinism, 
   REQUIRE(env->episode_metrics(env, metrics.data(), count, &count, &err) == RL_STATUS_OK);
   REQUIRE(std::string(metrics[5].name) == "success");
 
-  const auto* png = static_cast<const rl_env_render_png_t*>(
-      env->get_extension(env, RL_EXT_ENV_RENDER_PNG));
+  const auto* png =
+      static_cast<const rl_env_render_png_t*>(env->get_extension(env, RL_EXT_ENV_RENDER_PNG));
   REQUIRE(png != nullptr);
   std::string bytes;
-  const rl_ostream_t out{&bytes, [](const rl_ostream_t* s, const void* data, uint64_t size) {
-                           static_cast<std::string*>(s->ctx)->append(
-                               static_cast<const char*>(data), size);
-                           return static_cast<int64_t>(size);
-                         }};
-  REQUIRE(png->render(env, &out, &err) == RL_STATUS_OK);
+  REQUIRE(png->render(env, rl::sdk::StringSink(bytes).stream(), &err) == RL_STATUS_OK);
   REQUIRE(bytes.compare(0, 4, "\x89PNG") == 0);
   REQUIRE(env->get_extension(env, RL_EXT_ENV_TABULAR_MODEL) == nullptr);
 }
 
 TEST_CASE("driving and lqr through the ABI: bad parameters are errors with a message") {
-  const Library driving("librl_driving.so"), lqr("librl_lqr.so");
-  rl::test::CParams params(driving.descriptor());
-  params.set_reals("initial_state", {0.0, 0.0});
-  rl_env_t* env = nullptr;
-  rl_error_t err{};
-  REQUIRE(driving.factory->create_env(driving.factory, "driving", params.get(), nullptr, &env,
-                                      &err) == RL_STATUS_INVALID_ARGUMENT);
-  REQUIRE(std::string(err.message).find("initial_state") != std::string::npos);
+  const Library driving("librl_driving.so", "driving"), lqr("librl_lqr.so", "lqr");
+  const auto env = driving.plugin.try_env(driving.plugin.params("initial_state = [0.0, 0.0]"));
+  REQUIRE(env.status == RL_STATUS_INVALID_ARGUMENT);
+  REQUIRE(env.message.find("initial_state") != std::string::npos);
 
-  rl::test::CParams agent_params(lqr.descriptor());
-  agent_params.set_reals("r", {1.0});
   const double low[2] = {-1, -1}, high[2] = {1, 1};
   const double inf = INFINITY;
   const double olow[5] = {-inf, -inf, -inf, -inf, -inf}, ohigh[5] = {inf, inf, inf, inf, inf};
   rl_space_t obs{RL_SPACE_BOX, 1, 0, {5}, 5, olow, ohigh};
   rl_space_t act{RL_SPACE_BOX, 1, 0, {2}, 2, low, high};
-  rl_agent_t* agent = nullptr;
-  REQUIRE(lqr.factory->create_agent(lqr.factory, "lqr", agent_params.get(), &obs, &act, nullptr, 1,
-                                    &agent, &err) == RL_STATUS_INVALID_ARGUMENT);
-  REQUIRE(std::string(err.message).find("r has 1") != std::string::npos);
+  const auto agent = lqr.plugin.try_agent(obs, act, 1, lqr.plugin.params("r = [1.0]"));
+  REQUIRE(agent.status == RL_STATUS_INVALID_ARGUMENT);
+  REQUIRE(agent.message.find("r has 1") != std::string::npos);
 }
 
 TEST_CASE("lqr drives the driving env through the ABI for 400 steps without leaving the lane") {
-  const Library driving("librl_driving.so"), lqr("librl_lqr.so");
-  rl::test::CParams env_params(driving.descriptor()), agent_params(lqr.descriptor());
-  Env e(driving, env_params);
-  rl_env_t* env = e.env;
+  const Library driving("librl_driving.so", "driving"), lqr("librl_lqr.so", "lqr");
+  const auto env_handle = driving.plugin.env();
+  const rl_env_t* env = env_handle.get();
+  const auto agent_handle =
+      lqr.plugin.agent(rl::test::observation_space(env), rl::test::action_space(env), 3);
+  const rl_agent_t* agent = agent_handle.get();
   rl_error_t err{};
-  rl_space_t obs_space{}, act_space{};
-  env->observation_space(env, &obs_space, &err);
-  env->action_space(env, &act_space, &err);
-  rl_agent_t* agent = nullptr;
-  REQUIRE(lqr.factory->create_agent(lqr.factory, "lqr", agent_params.get(), &obs_space, &act_space,
-                                    nullptr, 3, &agent, &err) == RL_STATUS_OK);
   double obs[5], action[2];
   rl_step_result_t r{};
   REQUIRE(agent->act(agent, obs, 5, 0, action, 2, &err) == RL_STATUS_CALL_ORDER);
@@ -183,5 +146,4 @@ TEST_CASE("lqr drives the driving env through the ABI for 400 steps without leav
   REQUIRE(agent->end_episode(agent, RL_EPISODE_TIME_LIMIT, &err) == RL_STATUS_OK);
   REQUIRE(steps == 400);
   REQUIRE(std::abs(obs[0]) < 0.5);
-  agent->destroy(agent);
 }

@@ -2,5 +2,5 @@
 rl_add_test(test_gridworld
   SOURCES semantics_test.cpp presets_test.cpp model_test.cpp errors_test.cpp
           determinism_test.cpp c_abi_test.cpp
-  LIBRARIES rl_gridworld_core ${CMAKE_DL_LIBS}
+  LIBRARIES rl_gridworld_core rl::test_support
   DEPENDS rl_gridworld)
