@@ -1,15 +1,15 @@
 // The environment through its C++ class and through the C ABI (dlopen of
-// librl_curling.so): spaces, seeds, observation, metrics, rewards,
+// librl_curling.so, loaded by the host's loader): spaces, seeds, observation, metrics, rewards,
 // parameter errors, the PNG picture.
-#include <dlfcn.h>
 #include <rl/plugin.h>
 
 #include <array>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstring>
-#include <list>
+#include <rl/sdk/streams.hpp>
 #include <string>
+#include <support/plugins.hpp>
 #include <vector>
 
 #include "curling_env.hpp"
@@ -37,66 +37,10 @@ std::vector<double> metrics(const CurlingEnv& env) {
   return values;
 }
 
-// Parameters for the C ABI: every schema default, with overrides.
-struct ParamSet {
-  std::list<std::string> strings;
-  std::vector<rl_param_value_t> items;
-  std::vector<double> layout;
-
-  ParamSet(const rl_plugin_descriptor_t* d,
-           const std::vector<std::pair<std::string, std::string>>& overrides) {
-    for (size_t i = 0; i < d->param_count; ++i) {
-      const rl_param_spec_t& spec = d->params[i];
-      std::string literal = spec.default_value ? spec.default_value : "";
-      for (const auto& [k, v] : overrides)
-        if (k == spec.name) literal = v;
-      if (literal.empty()) continue;
-      rl_param_value_t v{};
-      v.name = spec.name;
-      v.type = spec.type;
-      switch (spec.type) {
-        case RL_PARAM_BOOL:
-          v.integer = literal == "true";
-          break;
-        case RL_PARAM_INT:
-          v.integer = std::stoll(literal);
-          break;
-        case RL_PARAM_REAL:
-          v.real = std::stod(literal);
-          break;
-        case RL_PARAM_STRING: {
-          const std::string& s = strings.emplace_back(literal.substr(1, literal.size() - 2));
-          v.string = {s.data(), s.size()};
-          break;
-        }
-        case RL_PARAM_REAL_LIST: {  // "x y team; x y team"
-          layout.clear();
-          for (char* t = std::strtok(literal.data(), " ;"); t; t = std::strtok(nullptr, " ;"))
-            layout.push_back(std::stod(t));
-          v.reals = layout.data();
-          v.count = layout.size();
-          v.columns = 3;
-          break;
-        }
-        default:
-          break;
-      }
-      items.push_back(v);
-    }
-  }
-  rl_params_t c() const { return {items.data(), items.size()}; }
-};
-
-struct Library {
-  void* handle = dlopen(RL_PLUGIN_DIR "/librl_curling.so", RTLD_NOW | RTLD_LOCAL);
-  ~Library() {
-    if (handle) dlclose(handle);
-  }
-  const rl_plugin_factory_t* factory() const {
-    auto* entry = static_cast<const rl_plugin_entry_t*>(dlsym(handle, RL_PLUGIN_ENTRY_SYMBOL));
-    return static_cast<const rl_plugin_factory_t*>(entry->get_factory(RL_PLUGIN_FACTORY_ID));
-  }
-};
+const rl::test::Plugin& curling() {
+  static const rl::test::Plugin p("librl_curling.so", "curling");
+  return p;
+}
 
 }  // namespace
 
@@ -238,23 +182,18 @@ TEST_CASE("curling: a thrown stone short of the far hog line is out of play, sco
 }
 
 TEST_CASE("curling: C ABI: descriptor, create, reset, step, metrics, PNG, errors") {
-  Library lib;
-  REQUIRE(lib.handle != nullptr);
-  const rl_plugin_factory_t* f = lib.factory();
+  const rl_plugin_factory_t* f = curling().factory();
   REQUIRE(f->count(f) == 1);
   const rl_plugin_descriptor_t* d = f->descriptor(f, 0);
   REQUIRE(std::string(d->id) == "curling");
   REQUIRE(d->kind == RL_PLUGIN_ENVIRONMENT);
 
-  for (const char* backend : {"\"box2d\"", "\"ode\""}) {
-    const ParamSet p(d, {{"backend", backend},
-                         {"noise_speed", "0"},
-                         {"noise_angle", "0"},
-                         {"layout", "0.5 0.3 1; -0.7 1.0 0"}});
-    const rl_params_t params = p.c();
-    rl_env_t* env = nullptr;
+  for (const char* backend : {"box2d", "ode"}) {
+    const auto handle = curling().env(std::string("backend = \"") + backend +
+                                      "\"\nnoise_speed = 0.0\nnoise_angle = 0.0\n"
+                                      "layout = [[0.5, 0.3, 1.0], [-0.7, 1.0, 0.0]]");
+    const rl_env_t* env = handle.get();
     rl_error_t err{};
-    REQUIRE(f->create_env(f, "curling", &params, nullptr, &env, &err) == RL_STATUS_OK);
     rl_space_t obs_space{}, act_space{};
     env->observation_space(env, &obs_space, &err);
     env->action_space(env, &act_space, &err);
@@ -284,31 +223,24 @@ TEST_CASE("curling: C ABI: descriptor, create, reset, step, metrics, PNG, errors
         static_cast<const rl_env_render_png_t*>(env->get_extension(env, RL_EXT_ENV_RENDER_PNG));
     REQUIRE(png != nullptr);
     std::string bytes;
-    rl_ostream_t out{&bytes, [](const rl_ostream_t* s, const void* data, uint64_t n) -> int64_t {
-                       static_cast<std::string*>(s->ctx)->append(static_cast<const char*>(data), n);
-                       return static_cast<int64_t>(n);
-                     }};
-    REQUIRE(png->render(env, &out, &err) == RL_STATUS_OK);
+    REQUIRE(png->render(env, rl::sdk::StringSink(bytes).stream(), &err) == RL_STATUS_OK);
     REQUIRE(bytes.size() > 1000);
     REQUIRE(bytes.substr(1, 3) == "PNG");
-    env->destroy(env);
   }
 
   // Bad values the schema cannot express name the parameter and the value.
-  const std::vector<std::vector<std::pair<std::string, std::string>>> bad = {
-      {{"v_min", "3.0"}, {"v_max", "2.0"}},   {{"layout", "0 0 2"}},
-      {{"layout", "0 0 0; 0.1 0 1"}},         {{"layout", "2.3 0 0"}},
-      {{"layout", "0 0 0"}, {"stones", "3"}},
+  const char* bad[] = {
+      "v_min = 3.0\nv_max = 2.0",
+      "layout = [[0.0, 0.0, 2.0]]",
+      "layout = [[0.0, 0.0, 0.0], [0.1, 0.0, 1.0]]",
+      "layout = [[2.3, 0.0, 0.0]]",
+      "layout = [[0.0, 0.0, 0.0]]\nstones = 3",
   };
   const char* names[] = {"v_min", "team", "overlapping", "(2.3, 0)", "either"};
-  for (size_t i = 0; i < bad.size(); ++i) {
-    const ParamSet p(d, bad[i]);
-    const rl_params_t params = p.c();
-    rl_env_t* env = nullptr;
-    rl_error_t err{};
-    REQUIRE(f->create_env(f, "curling", &params, nullptr, &env, &err) ==
-            RL_STATUS_INVALID_ARGUMENT);
-    INFO(err.message);
-    REQUIRE(std::string(err.message).find(names[i]) != std::string::npos);
+  for (size_t i = 0; i < std::size(bad); ++i) {
+    const auto created = curling().try_env(curling().params(bad[i]));
+    INFO(bad[i] << ": " << created.message);
+    REQUIRE(created.status == RL_STATUS_INVALID_ARGUMENT);
+    REQUIRE(created.message.find(names[i]) != std::string::npos);
   }
 }
