@@ -4,5 +4,5 @@ rl_add_test(test_linear_features SOURCES features_test.cpp LIBRARIES rl::feature
 rl_add_test(test_linear_value_estimation SOURCES random_walk.cpp value_estimation_test.cpp
             LIBRARIES rl::features)
 rl_add_test(test_mountain_car SOURCES mountain_car_test.cpp LIBRARIES rl::mountain_car)
-rl_add_test(test_linear_td SOURCES linear_td_test.cpp LIBRARIES rl::linear_td rl::mountain_car ${CMAKE_DL_LIBS}
+rl_add_test(test_linear_td SOURCES linear_td_test.cpp LIBRARIES rl::linear_td rl::mountain_car rl::test_support
             DEPENDS rl_linear_td rl_mountain_car)

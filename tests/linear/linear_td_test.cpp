@@ -2,26 +2,25 @@
 // Car (S&B §10.1, figures 10.1–10.2), Q-learning too; LSTD evaluation agrees
 // with batch LSTD on the same data; same seed → same weights; checkpoints
 // resume exactly; the C ABI refuses bad parameters with clear messages.
+#include <catch2/catch.hpp>
+#include <cstring>
+#include <limits>
+#include <rl/features/batch_lstd.hpp>
+#include <rl/features/polynomial_basis.hpp>
+#include <string>
+#include <support/checkpoint.hpp>
+#include <support/episodes.hpp>
+#include <vector>
+
 #include "linear_td_agent.hpp"
 #include "mountain_car.hpp"
 
-#include <rl/features/batch_lstd.hpp>
-#include <rl/features/polynomial_basis.hpp>
-
-#include <catch2/catch.hpp>
-
-#include <dlfcn.h>
-
-#include <cstring>
-#include <string>
-#include <vector>
-
+using Catch::Matchers::Contains;
 using rl::linear_td::Config;
 using rl::linear_td::FeatureKind;
 using rl::linear_td::LinearTdAgent;
 using rl::linear_td::Method;
 using rl::mountain_car::MountainCar;
-using Catch::Matchers::Contains;
 
 namespace {
 
@@ -159,9 +158,9 @@ TEST_CASE("SARSA with the dense bases (Fourier, RBF) learns on Mountain Car too"
       reached += r.reached_goal ? 1 : 0;
     }
   }
-  INFO((family == 0 ? "Fourier" : "RBF") << ": first 100 episodes " << first100
-                                         << " steps, last 100 " << last100 << ", " << reached
-                                         << " of the last 100 reached the goal");
+  INFO((family == 0 ? "Fourier" : "RBF")
+       << ": first 100 episodes " << first100 << " steps, last 100 " << last100 << ", " << reached
+       << " of the last 100 reached the goal");
   REQUIRE(reached >= 50);
 }
 
@@ -191,26 +190,11 @@ TEST_CASE("linear_td: a checkpoint resumes exactly (weights, generator, counters
     MountainCar env;
     LinearTdAgent original(c, kObs, kAct, 5);
     train(env, original, 10, 0);
-    std::string bytes;
-    const rl_ostream_t out{&bytes, &rl::sdk::detail::ostream_write};
-    rl::sdk::ByteWriter writer(&out);
-    original.save(writer);
+    const std::string bytes = rl::test::save_bytes(original);
     train(env, original, 10, 10);
 
     LinearTdAgent resumed(c, kObs, kAct, 12345);  // another seed: load must overwrite it
-    struct Cursor {
-      const std::string* s;
-      size_t at = 0;
-    } cursor{&bytes};
-    const rl_istream_t in{&cursor, [](const rl_istream_t* st, void* buf, uint64_t n) -> int64_t {
-                            auto* c = static_cast<Cursor*>(st->ctx);
-                            const size_t k = std::min<size_t>(n, c->s->size() - c->at);
-                            std::memcpy(buf, c->s->data() + c->at, k);
-                            c->at += k;
-                            return static_cast<int64_t>(k);
-                          }};
-    rl::sdk::ByteReader reader(&in);
-    resumed.load(reader);
+    rl::test::load_bytes(resumed, bytes);
     train(env, resumed, 10, 10);
     REQUIRE(resumed.q().weights() == original.q().weights());
     const double probe[] = {-0.5, 0.01};
@@ -234,8 +218,8 @@ TEST_CASE("linear_td lstd: the agent's incremental LSTD equals batch LSTD on the
   c.gamma = 0.99;
   c.lstd_regularizer = 1e-3;
   LinearTdAgent agent(c, kObs, kAct, 3);
-  const rl::features::PolynomialBasis basis(
-      rl::features::BoxNormalizer({-1.2, -0.07}, {0.6, 0.07}), 2);
+  const rl::features::PolynomialBasis basis(rl::features::BoxNormalizer({-1.2, -0.07}, {0.6, 0.07}),
+                                            2);
   rl::features::BatchLSTD batch(basis.dimension(), 1e-3);
   MountainCar env;
   rl::features::FeatureVector x, xn;
@@ -246,8 +230,8 @@ TEST_CASE("linear_td lstd: the agent's incremental LSTD equals batch LSTD on the
     while (true) {
       agent.act(obs, true, action);
       const auto r = env.step(action, next);
-      agent.observe({std::span<const double>(action, 1), r.reward,
-                     std::span<const double>(next, 2), r.terminated, r.truncated});
+      agent.observe({std::span<const double>(action, 1), r.reward, std::span<const double>(next, 2),
+                     r.terminated, r.truncated});
       basis.compute(obs, x);
       basis.compute(next, xn);
       batch.add(x.dense(9), r.reward, xn.dense(9), r.terminated, 0.99);
@@ -257,7 +241,8 @@ TEST_CASE("linear_td lstd: the agent's incremental LSTD equals batch LSTD on the
     agent.end_episode(RL_EPISODE_TRUNCATED);
   }
   const Eigen::VectorXd w = batch.solve();
-  for (const auto& s : std::vector<std::array<double, 2>>{{-0.5, 0.0}, {-1.0, 0.03}, {0.2, -0.05}}) {
+  for (const auto& s :
+       std::vector<std::array<double, 2>>{{-0.5, 0.0}, {-1.0, 0.03}, {0.2, -0.05}}) {
     basis.compute(s, x);
     REQUIRE(agent.value(s) == Approx(x.dense(9).dot(w)).epsilon(1e-8));
   }
@@ -270,147 +255,21 @@ TEST_CASE("linear_td lstd: the agent's incremental LSTD equals batch LSTD on the
 
 // ----------------------------------------------------------- the C ABI
 
-namespace {
-
-// The schema's defaults as the host would fill them in, plus overrides.
-struct ParamList {
-  std::vector<rl_param_value_t> items;
-  std::vector<std::string> strings;
-  std::vector<std::vector<int64_t>> int_lists;
-  std::vector<std::vector<double>> real_lists;
-  ParamList() {
-    strings.reserve(64);
-    int_lists.reserve(64);
-    real_lists.reserve(64);
-  }
-  void set_string(const char* name, const std::string& v) {
-    strings.push_back(v);
-    rl_param_value_t p{};
-    p.name = name;
-    p.type = RL_PARAM_STRING;
-    p.string = {strings.back().data(), strings.back().size()};
-    put(p);
-  }
-  void set_int(const char* name, int64_t v) {
-    rl_param_value_t p{};
-    p.name = name;
-    p.type = RL_PARAM_INT;
-    p.integer = v;
-    put(p);
-  }
-  void set_bool(const char* name, bool v) {
-    rl_param_value_t p{};
-    p.name = name;
-    p.type = RL_PARAM_BOOL;
-    p.integer = v ? 1 : 0;
-    put(p);
-  }
-  void set_real(const char* name, double v) {
-    rl_param_value_t p{};
-    p.name = name;
-    p.type = RL_PARAM_REAL;
-    p.real = v;
-    put(p);
-  }
-  void set_ints(const char* name, std::vector<int64_t> v) {
-    int_lists.push_back(std::move(v));
-    rl_param_value_t p{};
-    p.name = name;
-    p.type = RL_PARAM_INT_LIST;
-    p.ints = int_lists.back().data();
-    p.count = int_lists.back().size();
-    put(p);
-  }
-  void set_reals(const char* name, std::vector<double> v) {
-    real_lists.push_back(std::move(v));
-    rl_param_value_t p{};
-    p.name = name;
-    p.type = RL_PARAM_REAL_LIST;
-    p.reals = real_lists.back().data();
-    p.count = real_lists.back().size();
-    put(p);
-  }
-  void put(const rl_param_value_t& p) {
-    for (auto& item : items)
-      if (std::strcmp(item.name, p.name) == 0) {
-        item = p;
-        return;
-      }
-    items.push_back(p);
-  }
-  // Defaults from the descriptor (simple TOML literals only).
-  void defaults(const rl_plugin_descriptor_t& d) {
-    for (size_t i = 0; i < d.param_count; ++i) {
-      const rl_param_spec_t& s = d.params[i];
-      if (s.default_value == nullptr) continue;
-      const std::string v = s.default_value;
-      switch (s.type) {
-        case RL_PARAM_STRING:
-          set_string(s.name, v.substr(1, v.size() - 2));
-          break;
-        case RL_PARAM_INT:
-          set_int(s.name, std::stoll(v));
-          break;
-        case RL_PARAM_REAL:
-          set_real(s.name, std::stod(v));
-          break;
-        case RL_PARAM_BOOL:
-          set_bool(s.name, v == "true");
-          break;
-        case RL_PARAM_INT_LIST:
-          set_ints(s.name, {std::stoll(v.substr(1))});
-          break;
-        default:
-          FAIL("unexpected default type for " << s.name);
-      }
-    }
-  }
-  rl_params_t c() const { return {items.data(), items.size()}; }
-};
-
-struct Library {
-  void* handle = nullptr;
-  const rl_plugin_factory_t* factory = nullptr;
-  explicit Library(const std::string& path) {
-    handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
-    REQUIRE(handle != nullptr);
-    const auto* entry = static_cast<const rl_plugin_entry_t*>(dlsym(handle, RL_PLUGIN_ENTRY_SYMBOL));
-    REQUIRE(entry != nullptr);
-    REQUIRE(entry->abi_version.major == RL_ABI_VERSION_MAJOR);
-    factory = static_cast<const rl_plugin_factory_t*>(entry->get_factory(RL_PLUGIN_FACTORY_ID));
-    REQUIRE(factory != nullptr);
-  }
-  ~Library() {
-    if (handle) dlclose(handle);
-  }
-};
-
-rl_space_t mountain_car_obs_c() { return kObs.to_c(); }
-
-}  // namespace
-
 TEST_CASE("linear_td through the C ABI: learns, and refuses bad parameters clearly") {
-  Library agents(std::string(RL_PLUGIN_DIR) + "/librl_linear_td.so");
-  Library envs(std::string(RL_PLUGIN_DIR) + "/librl_mountain_car.so");
-  REQUIRE(agents.factory->count(agents.factory) == 1u);
-  const rl_plugin_descriptor_t* d = agents.factory->descriptor(agents.factory, 0);
-  REQUIRE(std::string(d->id) == "linear_td");
+  const rl::test::Plugin agents("librl_linear_td.so", "linear_td");
+  const rl::test::Plugin envs("librl_mountain_car.so", "mountain_car");
+  REQUIRE(agents.factory()->count(agents.factory()) == 1u);
 
-  const rl_space_t obs = mountain_car_obs_c();
+  const rl_space_t obs = kObs.to_c();
   const rl_space_t act = kAct.to_c();
-  const auto create = [&](const ParamList& p, rl_agent_t** out, rl_error_t* err,
-                          const rl_space_t* o = nullptr) {
-    const rl_params_t c = p.c();
-    return agents.factory->create_agent(agents.factory, "linear_td", &c, o ? o : &obs, &act,
-                                        nullptr, 1, out, err);
+  const auto create = [&](std::string_view overrides, const rl_space_t* o = nullptr) {
+    return agents.try_agent(o ? *o : obs, act, 1, agents.params(overrides));
   };
 
   SECTION("defaults create a working agent with metrics and state extensions") {
-    ParamList p;
-    p.defaults(*d);
-    rl_agent_t* agent = nullptr;
+    rl::test::Session s(envs, "", agents, "", 1);
+    const rl_agent_t* agent = s.agent();
     rl_error_t err{};
-    REQUIRE(create(p, &agent, &err) == RL_STATUS_OK);
     REQUIRE(agent->get_extension(agent, RL_EXT_AGENT_STATE) != nullptr);
     const auto* metrics =
         static_cast<const rl_agent_metrics_t*>(agent->get_extension(agent, RL_EXT_AGENT_METRICS));
@@ -423,96 +282,48 @@ TEST_CASE("linear_td through the C ABI: learns, and refuses bad parameters clear
     REQUIRE(m[0].value == 0.1);
 
     // One training episode through both plugins' C interfaces.
-    ParamList env_params;
-    env_params.defaults(*envs.factory->descriptor(envs.factory, 0));
-    const rl_params_t ec = env_params.c();
-    rl_env_t* env = nullptr;
-    REQUIRE(envs.factory->create_env(envs.factory, "mountain_car", &ec, nullptr, &env, &err) ==
-            RL_STATUS_OK);
-    double o[2], next[2], a[1];
-    REQUIRE(env->reset(env, 7, o, 2, &err) == RL_STATUS_OK);
-    REQUIRE(agent->begin_episode(agent, 1, &err) == RL_STATUS_OK);
-    int steps = 0;
-    rl_step_result_t r{};
-    do {
-      REQUIRE(agent->act(agent, o, 2, 1, a, 1, &err) == RL_STATUS_OK);
-      REQUIRE(env->step(env, a, 1, next, 2, &r, &err) == RL_STATUS_OK);
-      const rl_transition_t t{a, 1, r.reward, next, 2, r.terminated, r.truncated, {}};
-      REQUIRE(agent->observe(agent, &t, &err) == RL_STATUS_OK);
-      std::memcpy(o, next, sizeof o);
-      ++steps;
-    } while (!r.terminated && !r.truncated);
-    REQUIRE(agent->end_episode(agent, r.terminated ? RL_EPISODE_TERMINATED : RL_EPISODE_TRUNCATED,
-                               &err) == RL_STATUS_OK);
-    REQUIRE(steps <= 200);
+    const rl::test::EpisodeRecord e = s.episodes().run(true, 0, 1000);
+    REQUIRE(e.steps <= 200);
     REQUIRE(metrics->metrics(agent, m, 8, &count, &err) == RL_STATUS_OK);
-    REQUIRE(m[1].value == 1.0);                          // episodes
-    REQUIRE(m[2].value == static_cast<double>(steps));   // steps
-    REQUIRE(m[5].value > 0.0);                           // weight_norm: it learned something
-    rl_metric_t em[4];
-    REQUIRE(env->episode_metrics(env, em, 4, &count, &err) == RL_STATUS_OK);
-    REQUIRE(std::string(em[0].name) == "success");
-    env->destroy(env);
-    agent->destroy(agent);
+    REQUIRE(m[1].value == 1.0);                           // episodes
+    REQUIRE(m[2].value == static_cast<double>(e.steps));  // steps
+    REQUIRE(m[5].value > 0.0);                            // weight_norm: it learned something
+    REQUIRE(s.episodes().metric("success") == 0);
   }
 
   SECTION("a decaying epsilon schedule without epsilon_decay") {
-    ParamList p;
-    p.defaults(*d);
-    p.set_string("epsilon_schedule", "linear");
-    rl_agent_t* agent = nullptr;
-    rl_error_t err{};
-    REQUIRE(create(p, &agent, &err) == RL_STATUS_INVALID_ARGUMENT);
-    REQUIRE_THAT(err.message, Contains("epsilon_decay"));
+    const auto created = create("epsilon_schedule = \"linear\"");
+    REQUIRE(created.status == RL_STATUS_INVALID_ARGUMENT);
+    REQUIRE_THAT(created.message, Contains("epsilon_decay"));
   }
 
   SECTION("an exponential decay factor above 1") {
-    ParamList p;
-    p.defaults(*d);
-    p.set_string("epsilon_schedule", "exponential");
-    p.set_real("epsilon_decay", 1.5);
-    rl_agent_t* agent = nullptr;
-    rl_error_t err{};
-    REQUIRE(create(p, &agent, &err) == RL_STATUS_INVALID_ARGUMENT);
-    REQUIRE_THAT(err.message, Contains("epsilon_decay = 1.5") && Contains("<= 1"));
+    const auto created = create("epsilon_schedule = \"exponential\"\nepsilon_decay = 1.5");
+    REQUIRE(created.status == RL_STATUS_INVALID_ARGUMENT);
+    REQUIRE_THAT(created.message, Contains("epsilon_decay = 1.5") && Contains("<= 1"));
   }
 
   SECTION("tiles with the wrong number of entries") {
-    ParamList p;
-    p.defaults(*d);
-    p.set_ints("tiles", {8, 8, 8});
-    rl_agent_t* agent = nullptr;
-    rl_error_t err{};
-    REQUIRE(create(p, &agent, &err) == RL_STATUS_INVALID_ARGUMENT);
-    REQUIRE_THAT(err.message, Contains("'tiles' has 3 numbers"));
+    const auto created = create("tiles = [8, 8, 8]");
+    REQUIRE(created.status == RL_STATUS_INVALID_ARGUMENT);
+    REQUIRE_THAT(created.message, Contains("'tiles' has 3 numbers"));
   }
 
   SECTION("an unbounded observation box needs obs_low / obs_high") {
     const double inf = std::numeric_limits<double>::infinity();
     const auto open_box = rl::sdk::Space::box({2}, {-inf, -1.0}, {inf, 1.0});
     const rl_space_t open_c = open_box.to_c();
-    ParamList p;
-    p.defaults(*d);
-    rl_agent_t* agent = nullptr;
-    rl_error_t err{};
-    REQUIRE(create(p, &agent, &err, &open_c) == RL_STATUS_INVALID_ARGUMENT);
-    REQUIRE_THAT(err.message, Contains("dimension 0 is unbounded") && Contains("obs_low"));
-    p.set_reals("obs_low", {-5.0, -1.0});
-    p.set_reals("obs_high", {5.0, 1.0});
-    REQUIRE(create(p, &agent, &err, &open_c) == RL_STATUS_OK);
-    agent->destroy(agent);
+    const auto created = create("", &open_c);
+    REQUIRE(created.status == RL_STATUS_INVALID_ARGUMENT);
+    REQUIRE_THAT(created.message, Contains("dimension 0 is unbounded") && Contains("obs_low"));
+    REQUIRE(create("obs_low = [-5.0, -1.0]\nobs_high = [5.0, 1.0]", &open_c).status ==
+            RL_STATUS_OK);
   }
 
   SECTION("a box action space is refused") {
-    ParamList p;
-    p.defaults(*d);
     const auto box_space = rl::sdk::Space::box(1, -1.0, 1.0);
-    const rl_space_t box = box_space.to_c();
-    const rl_params_t c = p.c();
-    rl_agent_t* agent = nullptr;
-    rl_error_t err{};
-    REQUIRE(agents.factory->create_agent(agents.factory, "linear_td", &c, &obs, &box, nullptr, 1,
-                                         &agent, &err) == RL_STATUS_INVALID_ARGUMENT);
-    REQUIRE_THAT(err.message, Contains("discrete action space"));
+    const auto created = agents.try_agent(obs, box_space.to_c(), 1, agents.params());
+    REQUIRE(created.status == RL_STATUS_INVALID_ARGUMENT);
+    REQUIRE_THAT(created.message, Contains("discrete action space"));
   }
 }
