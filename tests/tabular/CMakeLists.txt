@@ -10,5 +10,5 @@ rl_add_test(test_tabular
     control_learning_test.cpp
     control_state_test.cpp
     abi_test.cpp
-  LIBRARIES rl_dp_core rl_td_core rl_monte_carlo_core ${CMAKE_DL_LIBS}
+  LIBRARIES rl_dp_core rl_td_core rl_monte_carlo_core rl::test_support
   DEPENDS rl_dp rl_td rl_monte_carlo)

@@ -1,11 +1,11 @@
 // The three plugin libraries through the C ABI: descriptors and schemas,
 // creation errors as statuses, a run, the extensions.
-#include "support.hpp"
-
 #include <catch2/catch.hpp>
-
 #include <cstring>
+#include <rl/sdk/streams.hpp>
 #include <set>
+
+#include "support.hpp"
 
 using namespace tabular_test;
 
@@ -197,25 +197,12 @@ TEST_CASE("tabular: Q-learning and value iteration run through the C ABI and agr
   const auto* state = static_cast<const rl_agent_state_t*>(a->get_extension(a, RL_EXT_AGENT_STATE));
   REQUIRE(state != nullptr);
   std::string first, second;
-  rl_ostream_t out1{&first, &rl::sdk::detail::ostream_write};
-  REQUIRE(state->save(a, &out1, &err) == RL_STATUS_OK);
+  REQUIRE(state->save(a, rl::sdk::StringSink(first).stream(), &err) == RL_STATUS_OK);
   Created fresh;
   create(td_lib(), "q_learning", qp, obs, act, host, fresh);
   REQUIRE(fresh.status == RL_STATUS_OK);
-  struct Cursor {
-    std::string* s;
-    size_t at;
-  } cursor{&first, 0};
-  rl_istream_t in{&cursor, [](const rl_istream_t* is, void* buf, uint64_t size) -> int64_t {
-                    auto* c = static_cast<Cursor*>(is->ctx);
-                    const size_t n = std::min<size_t>(size, c->s->size() - c->at);
-                    std::memcpy(buf, c->s->data() + c->at, n);
-                    c->at += n;
-                    return static_cast<int64_t>(n);
-                  }};
-  REQUIRE(state->load(fresh.agent, &in, &err) == RL_STATUS_OK);
-  rl_ostream_t out2{&second, &rl::sdk::detail::ostream_write};
-  REQUIRE(state->save(fresh.agent, &out2, &err) == RL_STATUS_OK);
+  REQUIRE(state->load(fresh.agent, rl::sdk::StringSource(first).stream(), &err) == RL_STATUS_OK);
+  REQUIRE(state->save(fresh.agent, rl::sdk::StringSink(second).stream(), &err) == RL_STATUS_OK);
   CHECK(first == second);
   CHECK(greedy(fresh.agent) == pi_q);
 }

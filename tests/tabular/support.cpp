@@ -1,12 +1,11 @@
 #include "support.hpp"
 
-#include <dlfcn.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
 #include <stdexcept>
+#include <support/plugins.hpp>
 
 namespace tabular_test {
 
@@ -137,164 +136,38 @@ std::vector<double> solve(std::vector<double> a, std::vector<double> b) {
 
 // ---------------------------------------------------------------- FakeHost
 
-FakeHost::FakeHost(const TabularMdp* mdp) : mdp_(mdp), model_{&size, &outcomes}, host_{} {
-  host_.abi_version = RL_ABI_VERSION_INIT;
-  host_.name = "tabular-test";
-  host_.version = "0";
-  host_.host_data = this;
-  host_.get_extension = &get_extension;
-  host_.log = &log_message;
-}
-
-const void* FakeHost::get_extension(const rl_host_t* host, const char* id) {
-  auto* self = static_cast<const FakeHost*>(host->host_data);
-  if (self->mdp_ != nullptr && std::strcmp(id, RL_HOST_EXT_ENV_MODEL) == 0) return &self->model_;
-  return nullptr;
-}
-
-void FakeHost::log_message(const rl_host_t* host, uint32_t, const char* message) {
-  static_cast<FakeHost*>(host->host_data)->log.emplace_back(message);
-}
-
-rl_status_t FakeHost::size(const rl_host_t* host, uint64_t* states, uint64_t* actions,
-                           rl_error_t*) {
-  auto* self = static_cast<const FakeHost*>(host->host_data);
-  *states = self->mdp_->states;
-  *actions = self->mdp_->actions;
-  return RL_STATUS_OK;
-}
-
-rl_status_t FakeHost::outcomes(const rl_host_t* host, uint64_t s, uint64_t a,
-                               rl_model_outcome_t* out, size_t capacity, size_t* count,
-                               rl_error_t*) {
-  auto* self = static_cast<const FakeHost*>(host->host_data);
-  const auto& list = self->mdp_->at(s, a);
-  *count = list.size();
-  if (capacity < list.size()) return RL_STATUS_BUFFER_TOO_SMALL;
-  std::copy(list.begin(), list.end(), out);
-  return RL_STATUS_OK;
+FakeHost::FakeHost(const TabularMdp* mdp) {
+  if (mdp == nullptr) return;
+  states = mdp->states;
+  actions = mdp->actions;
+  outcomes = [mdp](uint64_t s, uint64_t a) {
+    const auto& list = mdp->at(s, a);
+    return Outcomes(list.begin(), list.end());
+  };
 }
 
 // --------------------------------------------------------------- PluginLib
 
-PluginLib::PluginLib(const std::string& file) {
-  handle = dlopen(file.c_str(), RTLD_NOW | RTLD_LOCAL);
-  if (handle == nullptr) throw std::runtime_error("dlopen " + file + ": " + dlerror());
-  const auto* entry = static_cast<const rl_plugin_entry_t*>(dlsym(handle, RL_PLUGIN_ENTRY_SYMBOL));
-  if (entry == nullptr) throw std::runtime_error(file + " has no rl_plugin_entry");
-  factory = static_cast<const rl_plugin_factory_t*>(entry->get_factory(RL_PLUGIN_FACTORY_ID));
-  if (factory == nullptr) throw std::runtime_error(file + " has no factory");
-}
+PluginLib::PluginLib(const std::string& file)
+    : library(rl::test::library(file)), factory(library->factory()) {}
 
 const rl_plugin_descriptor_t& PluginLib::descriptor(const char* id) const {
-  for (uint32_t i = 0; i < factory->count(factory); ++i) {
-    const rl_plugin_descriptor_t* d = factory->descriptor(factory, i);
-    if (std::strcmp(d->id, id) == 0) return *d;
-  }
-  throw std::runtime_error(std::string("no plugin '") + id + "'");
+  const rl_plugin_descriptor_t* d = library->find(id);
+  if (d == nullptr) throw std::runtime_error(std::string("no plugin '") + id + "'");
+  return *d;
 }
 
 const PluginLib& dp_lib() {
-  static const PluginLib lib(std::string(RL_PLUGIN_DIR) + "/librl_dp.so");
+  static const PluginLib lib("librl_dp.so");
   return lib;
 }
 const PluginLib& td_lib() {
-  static const PluginLib lib(std::string(RL_PLUGIN_DIR) + "/librl_td.so");
+  static const PluginLib lib("librl_td.so");
   return lib;
 }
 const PluginLib& mc_lib() {
-  static const PluginLib lib(std::string(RL_PLUGIN_DIR) + "/librl_monte_carlo.so");
+  static const PluginLib lib("librl_monte_carlo.so");
   return lib;
-}
-
-// ---------------------------------------------------------------- ParamSet
-
-ParamSet::ParamSet(const rl_plugin_descriptor_t& descriptor) : descriptor_(descriptor) {
-  for (size_t i = 0; i < descriptor.param_count; ++i) {
-    const rl_param_spec_t& spec = descriptor.params[i];
-    if (spec.default_value == nullptr) continue;
-    Item item;
-    item.name = spec.name;
-    item.type = spec.type;
-    const std::string literal = spec.default_value;
-    switch (spec.type) {
-      case RL_PARAM_BOOL:
-        item.integer = literal == "true";
-        break;
-      case RL_PARAM_INT:
-        item.integer = std::strtoll(literal.c_str(), nullptr, 10);
-        break;
-      case RL_PARAM_REAL:
-        item.real = std::strtod(literal.c_str(), nullptr);
-        break;
-      case RL_PARAM_STRING:
-        item.text = literal.substr(1, literal.size() - 2);
-        break;
-      default:
-        throw std::logic_error("test ParamSet: no default parser for " + item.name);
-    }
-    items_.push_back(item);
-  }
-}
-
-ParamSet::Item& ParamSet::slot(const char* name, uint32_t type) {
-  bool known = false;
-  for (size_t i = 0; i < descriptor_.param_count; ++i)
-    if (std::strcmp(descriptor_.params[i].name, name) == 0) {
-      known = true;
-      if (descriptor_.params[i].type != type)
-        throw std::logic_error(std::string("test ParamSet: '") + name + "' has another type");
-    }
-  if (!known) throw std::logic_error(std::string("test ParamSet: the schema has no '") + name + "'");
-  for (auto& item : items_)
-    if (item.name == name) return item;
-  Item item;
-  item.name = name;
-  item.type = type;
-  items_.push_back(item);
-  return items_.back();
-}
-
-ParamSet& ParamSet::real(const char* name, double value) {
-  slot(name, RL_PARAM_REAL).real = value;
-  return *this;
-}
-ParamSet& ParamSet::integer(const char* name, int64_t value) {
-  slot(name, RL_PARAM_INT).integer = value;
-  return *this;
-}
-ParamSet& ParamSet::boolean(const char* name, bool value) {
-  slot(name, RL_PARAM_BOOL).integer = value;
-  return *this;
-}
-ParamSet& ParamSet::string(const char* name, const std::string& value) {
-  slot(name, RL_PARAM_STRING).text = value;
-  return *this;
-}
-ParamSet& ParamSet::ints(const char* name, std::vector<int64_t> value) {
-  slot(name, RL_PARAM_INT_LIST).ints = std::move(value);
-  return *this;
-}
-ParamSet& ParamSet::erase(const char* name) {
-  std::erase_if(items_, [&](const Item& item) { return item.name == name; });
-  return *this;
-}
-
-const rl_params_t* ParamSet::c() {
-  values_.clear();
-  for (const auto& item : items_) {
-    rl_param_value_t v{};
-    v.name = item.name.c_str();
-    v.type = item.type;
-    v.integer = item.integer;
-    v.real = item.real;
-    v.string = {item.text.data(), item.text.size()};
-    v.ints = item.ints.data();
-    v.count = item.ints.size();
-    values_.push_back(v);
-  }
-  params_ = {values_.data(), values_.size()};
-  return &params_;
 }
 
 // ------------------------------------------------------------ environment
@@ -338,37 +211,6 @@ Episode run_episode(rl::sdk::Agent& agent, MdpEnv& env, uint64_t seed, bool trai
   }
   agent.end_episode(reason);
   return e;
-}
-
-// ------------------------------------------------------------ checkpoints
-
-std::string save_bytes(const rl::sdk::Checkpointable& agent) {
-  std::string bytes;
-  const rl_ostream_t out{&bytes, &rl::sdk::detail::ostream_write};
-  rl::sdk::ByteWriter writer(&out);
-  agent.save(writer);
-  return bytes;
-}
-
-namespace {
-struct Cursor {
-  const std::string* bytes;
-  size_t at;
-};
-int64_t read_cursor(const rl_istream_t* in, void* buffer, uint64_t size) {
-  auto* c = static_cast<Cursor*>(in->ctx);
-  const size_t n = std::min<size_t>(size, c->bytes->size() - c->at);
-  std::memcpy(buffer, c->bytes->data() + c->at, n);
-  c->at += n;
-  return static_cast<int64_t>(n);
-}
-}  // namespace
-
-void load_bytes(rl::sdk::Checkpointable& agent, const std::string& bytes) {
-  Cursor cursor{&bytes, 0};
-  const rl_istream_t in{&cursor, &read_cursor};
-  rl::sdk::ByteReader reader(&in);
-  agent.load(reader);
 }
 
 std::vector<uint64_t> best_actions(const std::vector<double>& q_row, double tolerance) {

@@ -2,12 +2,15 @@
 // built from a plugin's real schema, an episode loop, checkpoint bytes.
 #pragma once
 
-#include <rl/sdk.hpp>
-
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <rl/host/plugin_library.hpp>
+#include <rl/sdk.hpp>
 #include <string>
+#include <support/checkpoint.hpp>
+#include <support/param_builder.hpp>
+#include <support/test_host.hpp>
 #include <vector>
 
 namespace tabular_test {
@@ -46,69 +49,27 @@ TabularMdp random_mdp(uint64_t states, uint64_t actions, uint64_t seed);
 std::vector<double> solve(std::vector<double> a, std::vector<double> b);
 
 // Offers RL_HOST_EXT_ENV_MODEL for `mdp` (or no model when it is null) and
-// keeps what plugins log.
-class FakeHost {
+// keeps what plugins log: the tests' one test host, over `mdp`.
+class FakeHost : public rl::test::TestHost {
  public:
   explicit FakeHost(const TabularMdp* mdp = nullptr);
-  FakeHost(const FakeHost&) = delete;
-  FakeHost& operator=(const FakeHost&) = delete;
-  const rl_host_t* c() const { return &host_; }
-  rl::sdk::Host sdk() const { return rl::sdk::Host(&host_); }
-  std::vector<std::string> log;
-
- private:
-  static const void* get_extension(const rl_host_t* host, const char* id);
-  static void log_message(const rl_host_t* host, uint32_t level, const char* message);
-  static rl_status_t size(const rl_host_t* host, uint64_t* states, uint64_t* actions,
-                          rl_error_t* err);
-  static rl_status_t outcomes(const rl_host_t* host, uint64_t s, uint64_t a,
-                              rl_model_outcome_t* out, size_t capacity, size_t* count,
-                              rl_error_t* err);
-  const TabularMdp* mdp_;
-  rl_host_env_model_t model_;
-  rl_host_t host_;
 };
 
-// A plugin library opened with dlopen (kept open for the whole test run).
+// A plugin library, loaded by the host's loader (kept open for the whole test run).
 struct PluginLib {
   explicit PluginLib(const std::string& file);
   const rl_plugin_descriptor_t& descriptor(const char* id) const;
-  void* handle = nullptr;
+  std::shared_ptr<rl::host::PluginLibrary> library;
   const rl_plugin_factory_t* factory = nullptr;
 };
 const PluginLib& dp_lib();
 const PluginLib& td_lib();
 const PluginLib& mc_lib();
 
-// A plugin's parameters: the schema's defaults, then what the test sets.
-// Setting a name the schema lacks throws, so tests cannot use stale names.
-class ParamSet {
- public:
-  explicit ParamSet(const rl_plugin_descriptor_t& descriptor);
-  ParamSet& real(const char* name, double value);
-  ParamSet& integer(const char* name, int64_t value);
-  ParamSet& boolean(const char* name, bool value);
-  ParamSet& string(const char* name, const std::string& value);
-  ParamSet& ints(const char* name, std::vector<int64_t> value);
-  ParamSet& erase(const char* name);
-  const rl_params_t* c();
-  rl::sdk::Params sdk() { return rl::sdk::Params(c()); }
-
- private:
-  struct Item {
-    std::string name;
-    uint32_t type = 0;
-    int64_t integer = 0;
-    double real = 0;
-    std::string text;
-    std::vector<int64_t> ints;
-  };
-  Item& slot(const char* name, uint32_t type);
-  const rl_plugin_descriptor_t& descriptor_;
-  std::vector<Item> items_;
-  std::vector<rl_param_value_t> values_;
-  rl_params_t params_{};
-};
+// A plugin's parameters: the schema's defaults, then what the test sets,
+// built by the host's build_params. Setting a name the schema lacks throws,
+// so tests cannot use stale names.
+using ParamSet = rl::test::ParamBuilder;
 
 // Samples an MDP's dynamics with rl::sdk::Rng.
 class MdpEnv {
@@ -139,8 +100,8 @@ Episode run_episode(rl::sdk::Agent& agent, MdpEnv& env, uint64_t seed, bool trai
                     uint64_t max_steps);
 
 // The agent's checkpoint bytes, and loading them back.
-std::string save_bytes(const rl::sdk::Checkpointable& agent);
-void load_bytes(rl::sdk::Checkpointable& agent, const std::string& bytes);
+using rl::test::load_bytes;
+using rl::test::save_bytes;
 
 // The actions a with q(s, a) within `tolerance` of max_a q(s, a).
 std::vector<uint64_t> best_actions(const std::vector<double>& q_row, double tolerance);
