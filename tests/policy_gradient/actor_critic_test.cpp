@@ -7,13 +7,13 @@
 
 #include <catch2/catch.hpp>
 #include <string>
+#include <support/checkpoint.hpp>
+#include <support/plugins.hpp>
 
 #include "bandit.hpp"
 #include "cartpole.hpp"
-#include "checkpoint_bytes.hpp"
 #include "driver.hpp"
 #include "param_list.hpp"
-#include "plugin_loader.hpp"
 #include "point_mass.hpp"
 
 using rl::pg::ActorCritic;
@@ -272,8 +272,8 @@ TEST_CASE("actor_critic: a run resumed from a checkpoint continues bit for bit",
 }
 
 TEST_CASE("actor_critic: through the C ABI, including the refusal") {
-  rl::test::PluginLibrary lib(std::string(RL_PLUGIN_DIR) + "/librl_actor_critic.so");
-  const auto* d = lib.descriptor("actor_critic");
+  const rl::test::Plugin lib("librl_actor_critic.so", "actor_critic");
+  const rl_plugin_descriptor_t* d = &lib.descriptor();
   REQUIRE(d != nullptr);
   const Space obs = Space::box(1, -2, 2), act = Space::box(1, -1, 1);
   const rl_space_t osc = obs.to_c(), asc = act.to_c();

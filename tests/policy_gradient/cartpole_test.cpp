@@ -7,10 +7,11 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstring>
+#include <rl/sdk/streams.hpp>
 #include <string>
+#include <support/plugins.hpp>
 
 #include "param_list.hpp"
-#include "plugin_loader.hpp"
 
 using rl::cartpole::CartPole;
 using rl::cartpole::State;
@@ -167,22 +168,12 @@ TEST_CASE("cartpole: save and load continue the episode exactly") {
   a.step(right, obs);
   a.step(left, obs);
   std::string bytes;
-  rl_ostream_t out{&bytes, &rl::sdk::detail::ostream_write};
-  rl::sdk::ByteWriter w(&out);
+  rl::sdk::StringSink sink(bytes);
+  rl::sdk::ByteWriter w(sink.stream());
   a.save(w);
   CartPole b;
-  struct Source {
-    const std::string* s;
-    size_t pos = 0;
-  } src{&bytes};
-  rl_istream_t in{&src, [](const rl_istream_t* st, void* buf, uint64_t n) -> int64_t {
-                    auto* s = static_cast<Source*>(st->ctx);
-                    const size_t k = std::min<size_t>(n, s->s->size() - s->pos);
-                    std::memcpy(buf, s->s->data() + s->pos, k);
-                    s->pos += k;
-                    return static_cast<int64_t>(k);
-                  }};
-  rl::sdk::ByteReader r(&in);
+  rl::sdk::StringSource source(bytes);
+  rl::sdk::ByteReader r(source.stream());
   b.load(r);
   REQUIRE(b.steps() == 2);
   double oa[4], ob[4];
@@ -194,8 +185,8 @@ TEST_CASE("cartpole: save and load continue the episode exactly") {
 }
 
 TEST_CASE("cartpole: through the C ABI") {
-  rl::test::PluginLibrary lib(std::string(RL_PLUGIN_DIR) + "/librl_cartpole.so");
-  const auto* d = lib.descriptor("cartpole");
+  const rl::test::Plugin lib("librl_cartpole.so", "cartpole");
+  const rl_plugin_descriptor_t* d = &lib.descriptor();
   REQUIRE(d != nullptr);
   REQUIRE(d->kind == RL_PLUGIN_ENVIRONMENT);
   rl::test::ParamList p;

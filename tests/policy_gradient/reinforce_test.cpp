@@ -4,13 +4,13 @@
 
 #include <catch2/catch.hpp>
 #include <string>
+#include <support/checkpoint.hpp>
+#include <support/plugins.hpp>
 
 #include "bandit.hpp"
 #include "cartpole.hpp"
-#include "checkpoint_bytes.hpp"
 #include "driver.hpp"
 #include "param_list.hpp"
-#include "plugin_loader.hpp"
 
 using rl::pg::Reinforce;
 using rl::pg::ReinforceConfig;
@@ -141,8 +141,8 @@ TEST_CASE("reinforce: bad parameters are refused with the name, the value and wh
 }
 
 TEST_CASE("reinforce: through the C ABI") {
-  rl::test::PluginLibrary lib(std::string(RL_PLUGIN_DIR) + "/librl_reinforce.so");
-  const auto* d = lib.descriptor("reinforce");
+  const rl::test::Plugin lib("librl_reinforce.so", "reinforce");
+  const rl_plugin_descriptor_t* d = &lib.descriptor();
   REQUIRE(d != nullptr);
   REQUIRE(d->kind == RL_PLUGIN_AGENT);
   std::vector<std::string> names;
