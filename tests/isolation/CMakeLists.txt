@@ -24,7 +24,7 @@ set_target_properties(iso_missing_dep PROPERTIES SKIP_BUILD_RPATH ON)
 set(ISO_TEST_PLUGINS iso_good iso_faulty iso_throw_escape iso_ctor_segv iso_ctor_busy iso_wrong_abi
     iso_no_entry iso_missing_dep iso_planner iso_bad_values)
 rl_add_test(test_isolation SOURCES isolation_test.cpp model_test.cpp wire_test.cpp
-            LIBRARIES rl::isolation rl_isolation_wire DEPENDS rlworker rl_dp ${ISO_TEST_PLUGINS})
+            LIBRARIES rl::isolation rl_isolation_wire rl::test_support DEPENDS rlworker rl_dp ${ISO_TEST_PLUGINS})
 target_include_directories(test_isolation PRIVATE ${CMAKE_SOURCE_DIR}/host/isolation/src)
 
 # rlhost run --isolate against rlhost run, for tabular agents.

@@ -1,23 +1,22 @@
 // The sandboxed worker against agents that misbehave: for each, the host
 // survives, reports the right verdict with a useful message, leaves no
 // process behind, and the next well-behaved agent runs normally.
-#include "driver.hpp"
-#include "support.hpp"
-
-#include <rl/isolation/isolated_agent.hpp>
-
-#include <catch2/catch.hpp>
-
-#include <algorithm>
-#include <cerrno>
-#include <cstring>
 #include <dirent.h>
-#include <dlfcn.h>
-#include <fstream>
-#include <sstream>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
+
+#include <algorithm>
+#include <catch2/catch.hpp>
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <rl/isolation/isolated_agent.hpp>
+#include <sstream>
+#include <support/plugins.hpp>
+
+#include "driver.hpp"
+#include "support.hpp"
 
 using iso_test::kWorker;
 using iso_test::Params;
@@ -32,7 +31,8 @@ using rl::isolation::verdict_name;
 
 namespace {
 
-Params faulty(const std::string& fault, const std::string& where = "act", const std::string& path = "") {
+Params faulty(const std::string& fault, const std::string& where = "act",
+              const std::string& path = "") {
   Params p;
   p.str("fault", fault).str("where", where).integer("after", 3).str("path", path);
   return p;
@@ -76,7 +76,8 @@ int processes_of(long uid) {
 std::string describe(const Outcome& o) {
   std::ostringstream s;
   s << verdict_name(o.verdict) << ": " << o.message << " [cpu " << o.cpu_seconds << " s, wall "
-    << o.wall_seconds << " s, peak " << (o.peak_memory_bytes >> 20) << " MiB, signal " << o.signal << "]";
+    << o.wall_seconds << " s, peak " << (o.peak_memory_bytes >> 20) << " MiB, signal " << o.signal
+    << "]";
   return s.str();
 }
 
@@ -148,23 +149,20 @@ Outcome run_faulty(const std::string& so, const char* id, Params params, Verdict
 }  // namespace
 
 TEST_CASE("isolation: a well-behaved agent gives exactly what it gives in process") {
-  // In process: the same plugin, dlopened here.
+  // In process: the same plugin, loaded here by the host's loader.
   iso_test::Corridor env;
-  void* lib = ::dlopen(plugin("iso_good").c_str(), RTLD_NOW | RTLD_LOCAL);
-  REQUIRE(lib != nullptr);
-  const auto* entry = static_cast<const rl_plugin_entry_t*>(::dlsym(lib, RL_PLUGIN_ENTRY_SYMBOL));
-  const auto* factory = static_cast<const rl_plugin_factory_t*>(entry->get_factory(RL_PLUGIN_FACTORY_ID));
+  const rl::test::Plugin good(plugin("iso_good"), "q_learning");
+  const rl_plugin_factory_t* factory = good.factory();
   Params p = q_params();
   const rl_params_t params = p.view();
   const rl_space_t obs = env.observation_space(), act = iso_test::Corridor::action_space();
   rl_agent_t* local = nullptr;
   rl_error_t err{};
-  REQUIRE(factory->create_agent(factory, "q_learning", &params, &obs, &act, nullptr, 42, &local, &err) ==
-          RL_STATUS_OK);
+  REQUIRE(factory->create_agent(factory, "q_learning", &params, &obs, &act, nullptr, 42, &local,
+                                &err) == RL_STATUS_OK);
   // 20 training episodes of at most 30 steps, seed 42.
   const auto in_process = iso_test::run(local, env, 20, 30, true);
   local->destroy(local);
-  ::dlclose(lib);
 
   auto isolated = spawn(plugin("iso_good"), "q_learning", q_params(), 42);
   REQUIRE(isolated->agent() != nullptr);
@@ -234,7 +232,8 @@ TEST_CASE("isolation: checkpoints and training metrics cross the boundary") {
   const rl_agent_t* a = first->agent();
   REQUIRE(a != nullptr);
   const auto* state = static_cast<const rl_agent_state_t*>(a->get_extension(a, RL_EXT_AGENT_STATE));
-  const auto* metrics = static_cast<const rl_agent_metrics_t*>(a->get_extension(a, RL_EXT_AGENT_METRICS));
+  const auto* metrics =
+      static_cast<const rl_agent_metrics_t*>(a->get_extension(a, RL_EXT_AGENT_METRICS));
   REQUIRE(state != nullptr);
   REQUIRE(metrics != nullptr);
   CHECK(a->get_extension(a, RL_EXT_AGENT_TABULAR_VALUES) == nullptr);
@@ -259,7 +258,8 @@ TEST_CASE("isolation: checkpoints and training metrics cross the boundary") {
   auto second = spawn(plugin("iso_good"), "q_learning", q_params(0.3), 99);
   const rl_agent_t* b = second->agent();
   REQUIRE(b != nullptr);
-  const auto* state_b = static_cast<const rl_agent_state_t*>(b->get_extension(b, RL_EXT_AGENT_STATE));
+  const auto* state_b =
+      static_cast<const rl_agent_state_t*>(b->get_extension(b, RL_EXT_AGENT_STATE));
   StringReader reader{saved};
   const rl_istream_t in{&reader, &take};
   REQUIRE(state_b->load(b, &in, &err) == RL_STATUS_OK);
@@ -280,39 +280,48 @@ TEST_CASE("isolation: checkpoints and training metrics cross the boundary") {
 }
 
 TEST_CASE("isolation: segfault in create") {
-  run_faulty(plugin("iso_faulty"), "faulty", faulty("segv", "create"), Verdict::runtime_error, "SIGSEGV");
+  run_faulty(plugin("iso_faulty"), "faulty", faulty("segv", "create"), Verdict::runtime_error,
+             "SIGSEGV");
 }
 TEST_CASE("isolation: segfault in act") {
-  run_faulty(plugin("iso_faulty"), "faulty", faulty("segv"), Verdict::runtime_error, "SIGSEGV (Segmentation fault) during act");
+  run_faulty(plugin("iso_faulty"), "faulty", faulty("segv"), Verdict::runtime_error,
+             "SIGSEGV (Segmentation fault) during act");
 }
 TEST_CASE("isolation: abort") {
   run_faulty(plugin("iso_faulty"), "faulty", faulty("abort"), Verdict::runtime_error, "SIGABRT");
 }
 TEST_CASE("isolation: a failed assert") {
-  const auto o = run_faulty(plugin("iso_faulty"), "faulty", faulty("assert"), Verdict::runtime_error, "SIGABRT");
+  const auto o = run_faulty(plugin("iso_faulty"), "faulty", faulty("assert"),
+                            Verdict::runtime_error, "SIGABRT");
   CHECK(o.message.find("Assertion") != std::string::npos);
 }
 TEST_CASE("isolation: a C++ exception escaping a C call") {
-  const auto o = run_faulty(plugin("iso_throw_escape"), "throw_escape", Params{}, Verdict::runtime_error, "SIGABRT");
+  const auto o = run_faulty(plugin("iso_throw_escape"), "throw_escape", Params{},
+                            Verdict::runtime_error, "SIGABRT");
   CHECK(o.message.find("terminate called") != std::string::npos);
 }
 TEST_CASE("isolation: stack overflow") {
-  run_faulty(plugin("iso_faulty"), "faulty", faulty("stack_overflow"), Verdict::runtime_error, "SIGSEGV");
+  run_faulty(plugin("iso_faulty"), "faulty", faulty("stack_overflow"), Verdict::runtime_error,
+             "SIGSEGV");
 }
 TEST_CASE("isolation: busy loop in act") {
-  run_faulty(plugin("iso_faulty"), "faulty", faulty("busy"), Verdict::time_limit, "per-call deadline during act");
+  run_faulty(plugin("iso_faulty"), "faulty", faulty("busy"), Verdict::time_limit,
+             "per-call deadline during act");
 }
 TEST_CASE("isolation: sleeping forever") {
-  run_faulty(plugin("iso_faulty"), "faulty", faulty("sleep"), Verdict::idle_limit, "per-call deadline during act");
+  run_faulty(plugin("iso_faulty"), "faulty", faulty("sleep"), Verdict::idle_limit,
+             "per-call deadline during act");
 }
 TEST_CASE("isolation: ignoring SIGTERM") {
-  run_faulty(plugin("iso_faulty"), "faulty", faulty("ignore_sigterm"), Verdict::idle_limit, "deadline");
+  run_faulty(plugin("iso_faulty"), "faulty", faulty("ignore_sigterm"), Verdict::idle_limit,
+             "deadline");
 }
 TEST_CASE("isolation: ignoring SIGXCPU") {
   Limits l = short_limits();
   l.cpu_seconds = 1;
   l.call_seconds = 20;  // the CPU budget (1 s, then SIGKILL at 2 s) must end it first
-  run_faulty(plugin("iso_faulty"), "faulty", faulty("ignore_sigxcpu"), Verdict::time_limit, "CPU budget of 1 s", l);
+  run_faulty(plugin("iso_faulty"), "faulty", faulty("ignore_sigxcpu"), Verdict::time_limit,
+             "CPU budget of 1 s", l);
 }
 TEST_CASE("isolation: allocating and touching beyond the memory cap") {
   Limits l = short_limits();
@@ -323,7 +332,8 @@ TEST_CASE("isolation: allocating and touching beyond the memory cap") {
   CHECK(o.peak_memory_bytes > (64ull << 20));
 }
 TEST_CASE("isolation: a fork bomb") {
-  run_faulty(plugin("iso_faulty"), "faulty", faulty("fork_bomb"), Verdict::time_limit, "during act");
+  run_faulty(plugin("iso_faulty"), "faulty", faulty("fork_bomb"), Verdict::time_limit,
+             "during act");
 }
 TEST_CASE("isolation: a double-forked daemon is reaped with its worker") {
   run_faulty(plugin("iso_faulty"), "faulty", faulty("daemon"), Verdict::ok, "");
@@ -332,25 +342,26 @@ TEST_CASE("isolation: killing its parent leaves the worker's supervision intact"
   run_faulty(plugin("iso_faulty"), "faulty", faulty("kill_parent"), Verdict::ok, "");
 }
 TEST_CASE("isolation: gigabytes on stdout") {
-  const auto o = run_faulty(plugin("iso_faulty"), "faulty", faulty("stdout_flood"), Verdict::output_limit, "stdout/stderr");
+  const auto o = run_faulty(plugin("iso_faulty"), "faulty", faulty("stdout_flood"),
+                            Verdict::output_limit, "stdout/stderr");
   CHECK(o.output_tail.size() <= 2048);
 }
 TEST_CASE("isolation: writing a huge file") {
-  run_faulty(plugin("iso_faulty"), "faulty", faulty("huge_file"), Verdict::output_limit, "file beyond the size limit");
+  run_faulty(plugin("iso_faulty"), "faulty", faulty("huge_file"), Verdict::output_limit,
+             "file beyond the size limit");
 }
 TEST_CASE("isolation: opening a network socket") {
-  run_faulty(plugin("iso_faulty"), "faulty", faulty("socket"), Verdict::security_violation, "forbidden system call");
+  run_faulty(plugin("iso_faulty"), "faulty", faulty("socket"), Verdict::security_violation,
+             "forbidden system call");
 }
 TEST_CASE("isolation: exec of a shell") {
-  const auto o = run_faulty(plugin("iso_faulty"), "faulty", faulty("exec_shell"), Verdict::security_violation,
-                            "forbidden system call");
+  const auto o = run_faulty(plugin("iso_faulty"), "faulty", faulty("exec_shell"),
+                            Verdict::security_violation, "forbidden system call");
   CHECK(o.output_tail.find("escaped") == std::string::npos);
 }
 TEST_CASE("isolation: reading a file it is not allowed to read") {
   const std::string secret = std::string(RL_BUILD_DIR) + "/iso_secret.txt";
-  {
-    std::ofstream(secret) << "the exam answers";
-  }
+  { std::ofstream(secret) << "the exam answers"; }
   ::chmod(secret.c_str(), 0600);
   const auto o = run_faulty(plugin("iso_faulty"), "faulty", faulty("read_secret", "create", secret),
                             Verdict::runtime_error, "cannot open " + secret);
@@ -367,16 +378,20 @@ TEST_CASE("isolation: reading /etc/shadow") {
              Verdict::runtime_error, "cannot open /etc/shadow: Permission denied");
 }
 TEST_CASE("isolation: a NaN action") {
-  run_faulty(plugin("iso_faulty"), "faulty", faulty("nan"), Verdict::protocol_error, "not a finite number");
+  run_faulty(plugin("iso_faulty"), "faulty", faulty("nan"), Verdict::protocol_error,
+             "not a finite number");
 }
 TEST_CASE("isolation: an infinite action") {
-  run_faulty(plugin("iso_faulty"), "faulty", faulty("inf"), Verdict::protocol_error, "not a finite number");
+  run_faulty(plugin("iso_faulty"), "faulty", faulty("inf"), Verdict::protocol_error,
+             "not a finite number");
 }
 TEST_CASE("isolation: an action outside the space") {
-  run_faulty(plugin("iso_faulty"), "faulty", faulty("out_of_space"), Verdict::protocol_error, "not an integer in [0, 2)");
+  run_faulty(plugin("iso_faulty"), "faulty", faulty("out_of_space"), Verdict::protocol_error,
+             "not an integer in [0, 2)");
 }
 TEST_CASE("isolation: exiting mid-episode") {
-  run_faulty(plugin("iso_faulty"), "faulty", faulty("exit"), Verdict::runtime_error, "exited with code 3 during act");
+  run_faulty(plugin("iso_faulty"), "faulty", faulty("exit"), Verdict::runtime_error,
+             "exited with code 3 during act");
 }
 TEST_CASE("isolation: segfault in a load-time constructor") {
   run_faulty(plugin("iso_ctor_segv"), "idle", Params{}, Verdict::load_error, "SIGSEGV");
@@ -407,7 +422,8 @@ TEST_CASE("isolation: inspect_plugin reads descriptors in the sandbox") {
   REQUIRE(good.descriptors[0].params.size() == 3);
   CHECK(good.descriptors[0].params[0].name == "alpha");
   CHECK(good.descriptors[0].params[0].default_value == "0.5");
-  const auto faulty_info = rl::isolation::inspect_plugin(plugin("iso_faulty"), short_limits(), kWorker);
+  const auto faulty_info =
+      rl::isolation::inspect_plugin(plugin("iso_faulty"), short_limits(), kWorker);
   REQUIRE(faulty_info.descriptors.size() == 1);
   CHECK(faulty_info.descriptors[0].params[0].choices.size() == 23);
   require_nothing_left(good.outcome);
