@@ -49,6 +49,14 @@ static_assert(Config::schema.problem() == SchemaProblem::None);
 const auto kDescriptor =
     rl::sdk::agent_descriptor<Config::schema>("schema_test", "Schema test", "1.0.0", "Test.");
 
+struct Literals {
+  double hundred;
+  std::string quoted;
+  static constexpr auto schema =
+      rl::sdk::schema<Literals>(param("hundred", &Literals::hundred, 100.0).doc("A real."),
+                                param("quoted", &Literals::quoted, "a\"b\\").doc("A string."));
+};
+
 struct Bad {
   double x;
   std::string s;
@@ -158,6 +166,8 @@ TEST_CASE("format_number writes the shortest text that reads back") {
   CHECK(rl::sdk::format_number(0.1) == "0.1");
   CHECK(rl::sdk::format_number(1e-12) == "1e-12");
   CHECK(rl::sdk::format_number(100) == "100");
-  CHECK(rl::sdk::detail::toml_real(100) == "100.0");
-  CHECK(rl::sdk::detail::toml_string("a\"b\\") == "\"a\\\"b\\\\\"");
+  // The descriptor's TOML literals: a real stays a real, a string is escaped.
+  const rl_param_spec_t* p = rl::sdk::spec_table<Literals::schema>();
+  CHECK(std::string(p[0].default_value) == "100.0");
+  CHECK(std::string(p[1].default_value) == "\"a\\\"b\\\\\"");
 }
