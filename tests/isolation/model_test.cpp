@@ -10,68 +10,33 @@
 #include <functional>
 #include <limits>
 #include <rl/isolation/isolated_agent.hpp>
+#include <support/test_host.hpp>
 
 #include "support.hpp"
 
-using iso_test::model_outcome;
 using iso_test::Params;
 using iso_test::plugin;
 using iso_test::short_limits;
 using iso_test::spawn;
 using rl::isolation::Verdict;
 using rl::isolation::verdict_name;
+using rl::test::model_outcome;
 
 namespace {
 
 using Outcomes = std::vector<rl_model_outcome_t>;
 
 // Host services that offer a model given as a function, and count its calls.
-struct ModelHost {
-  uint64_t states = 0, actions = 0;
-  std::function<Outcomes(uint64_t, uint64_t)> outcomes;
-  rl_status_t fail_with = RL_STATUS_OK;  // what outcomes() returns instead, if not OK
-  uint64_t calls = 0;
-  rl_host_t host{RL_ABI_VERSION_INIT, "test", "0", this, &extension, &log};
-
-  static ModelHost& of(const rl_host_t* h) { return *static_cast<ModelHost*>(h->host_data); }
-  static const void* extension(const rl_host_t*, const char* id) {
-    static constexpr rl_host_env_model_t model{&size_c, &outcomes_c};
-    return std::strcmp(id, RL_HOST_EXT_ENV_MODEL) == 0 ? &model : nullptr;
-  }
-  static void log(const rl_host_t*, uint32_t, const char*) {}
-  static rl_status_t size_c(const rl_host_t* h, uint64_t* s, uint64_t* a, rl_error_t*) {
-    *s = of(h).states;
-    *a = of(h).actions;
-    return RL_STATUS_OK;
-  }
-  static rl_status_t outcomes_c(const rl_host_t* h, uint64_t s, uint64_t a, rl_model_outcome_t* out,
-                                size_t capacity, size_t* count, rl_error_t* err) {
-    auto& self = of(h);
-    ++self.calls;
-    if (self.fail_with != RL_STATUS_OK) {
-      std::snprintf(err->message, sizeof err->message, "the model broke");
-      return self.fail_with;
-    }
-    const Outcomes o = self.outcomes(s, a);
-    *count = o.size();
-    if (capacity < o.size()) return RL_STATUS_BUFFER_TOO_SMALL;
-    std::copy(o.begin(), o.end(), out);
-    return RL_STATUS_OK;
-  }
-};
+using ModelHost = rl::test::TestHost;
 
 // The corridor of driver.hpp as an MDP: the last cell is terminal (a
 // self-loop), entering it pays 1.
 ModelHost corridor_model(uint64_t length) {
-  ModelHost m;
-  m.states = length;
-  m.actions = 2;
-  m.outcomes = [length](uint64_t s, uint64_t a) -> Outcomes {
+  return ModelHost(length, 2, [length](uint64_t s, uint64_t a) -> Outcomes {
     if (s + 1 == length) return {model_outcome(1, s, 0, true)};
     const uint64_t next = a == 1 ? s + 1 : (s > 0 ? s - 1 : 0);
     return {model_outcome(1, next, next + 1 == length ? 1 : 0, next + 1 == length)};
-  };
-  return m;
+  });
 }
 
 Params gamma_params(double gamma) {
@@ -115,7 +80,8 @@ Table values_of(const rl_agent_t* a) {
 
 }  // namespace
 
-TEST_CASE("isolation: DP agents plan on the host's model in their worker, and their values come back") {
+TEST_CASE(
+    "isolation: DP agents plan on the host's model in their worker, and their values come back") {
   // value_iteration (the dp plugin) and iso_planner (which also checks the
   // BUFFER_TOO_SMALL and out-of-range contract inside the worker).
   const iso_test::Corridor env;  // 8 cells
@@ -124,7 +90,7 @@ TEST_CASE("isolation: DP agents plan on the host's model in their worker, and th
     INFO(id);
     ModelHost model = corridor_model(env.length);
     auto agent = spawn(so, id, id == std::string("planner") ? gamma_params(0.9) : dp_params(), 1,
-                       short_limits(), &model.host);
+                       short_limits(), model.c());
     const rl_agent_t* a = agent->agent();
     INFO(verdict_name(agent->outcome().verdict) << ": " << agent->outcome().message);
     REQUIRE(a != nullptr);
@@ -158,7 +124,8 @@ TEST_CASE("isolation: DP agents plan on the host's model in their worker, and th
   }
 }
 
-TEST_CASE("isolation: the worker keeps the model's BUFFER_TOO_SMALL contract for several outcomes") {
+TEST_CASE(
+    "isolation: the worker keeps the model's BUFFER_TOO_SMALL contract for several outcomes") {
   // A slippery corridor: the move succeeds with probability 0.75, else the
   // agent stays. iso_planner's create probes each (s, a) with capacity 0 and
   // one short of the count (which must write nothing) before planning.
@@ -171,7 +138,8 @@ TEST_CASE("isolation: the worker keeps the model's BUFFER_TOO_SMALL contract for
     o.push_back(model_outcome(0.25, s, 0, false));
     return o;
   };
-  auto agent = spawn(plugin("iso_planner"), "planner", gamma_params(0.9), 1, short_limits(), &model.host);
+  auto agent =
+      spawn(plugin("iso_planner"), "planner", gamma_params(0.9), 1, short_limits(), model.c());
   INFO(agent->outcome().message);
   REQUIRE(agent->agent() != nullptr);
   const Table t = values_of(agent->agent());
@@ -193,7 +161,7 @@ TEST_CASE("isolation: a model beyond 64 MiB is refused with a clear message, rea
     ModelHost model = corridor_model(8);
     model.states = 1u << 24;
     model.actions = 4;
-    auto agent = spawn(kDp, "value_iteration", dp_params(), 1, short_limits(), &model.host);
+    auto agent = spawn(kDp, "value_iteration", dp_params(), 1, short_limits(), model.c());
     CHECK(agent->agent() == nullptr);
     CHECK(agent->outcome().verdict == Verdict::internal_error);
     CHECK(agent->outcome().message.find("16777216 states and 4 actions takes more than 64 MiB") !=
@@ -208,7 +176,7 @@ TEST_CASE("isolation: a model beyond 64 MiB is refused with a clear message, rea
       return {model_outcome(0.25, s, 0, false), model_outcome(0.25, 0, 1, false),
               model_outcome(0.5, 1, 2, true)};
     };
-    auto agent = spawn(kDp, "value_iteration", dp_params(), 1, short_limits(), &model.host);
+    auto agent = spawn(kDp, "value_iteration", dp_params(), 1, short_limits(), model.c());
     CHECK(agent->agent() == nullptr);
     CHECK(agent->outcome().verdict == Verdict::internal_error);
     CHECK(agent->outcome().message.find("up to 64 MiB") != std::string::npos);
@@ -225,7 +193,7 @@ TEST_CASE("isolation: an agent that does not plan runs even when the model canno
   for (ModelHost* model : {&huge, &broken}) {
     Params q;
     q.real("alpha", 0.5).real("gamma", 0.9).real("epsilon", 0.1);
-    auto agent = spawn(plugin("iso_good"), "q_learning", q, 1, short_limits(), &model->host);
+    auto agent = spawn(plugin("iso_good"), "q_learning", q, 1, short_limits(), model->c());
     REQUIRE(agent->agent() != nullptr);
     iso_test::Corridor env;
     CHECK(iso_test::run(agent->agent(), env, 3, 50, true).status == RL_STATUS_OK);
@@ -272,7 +240,7 @@ TEST_CASE("isolation: a broken model is refused, naming the state, action and fa
     INFO(c.what);
     ModelHost model = corridor_model(8);
     model.outcomes = c.outcomes;
-    auto agent = spawn(kDp, "value_iteration", dp_params(), 1, short_limits(), &model.host);
+    auto agent = spawn(kDp, "value_iteration", dp_params(), 1, short_limits(), model.c());
     CHECK(agent->agent() == nullptr);
     CHECK(agent->outcome().verdict == Verdict::internal_error);
     INFO(agent->outcome().message);
@@ -281,7 +249,7 @@ TEST_CASE("isolation: a broken model is refused, naming the state, action and fa
   }
   ModelHost failing = corridor_model(8);
   failing.fail_with = RL_STATUS_IO;
-  auto agent = spawn(kDp, "value_iteration", dp_params(), 1, short_limits(), &failing.host);
+  auto agent = spawn(kDp, "value_iteration", dp_params(), 1, short_limits(), failing.c());
   CHECK(agent->agent() == nullptr);
   CHECK(agent->outcome().message.find(
             "state 0, action 0: outcomes failed (status 5: the model broke)") != std::string::npos);

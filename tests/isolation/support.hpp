@@ -1,5 +1,5 @@
 // What the isolation tests share: the test plugins, the worker, short
-// limits, parameters with owned strings, model outcomes, and spawning an
+// limits, parameters with owned strings, and spawning an
 // agent for the corridor of driver.hpp.
 #pragma once
 
@@ -68,16 +68,6 @@ struct Params {
     return {items.data(), items.size()};
   }
 };
-
-// One outcome of a tabular model.
-inline rl_model_outcome_t model_outcome(double p, uint64_t next, double reward, uint8_t terminal) {
-  rl_model_outcome_t o{};
-  o.probability = p;
-  o.next_state = next;
-  o.reward = reward;
-  o.terminal = terminal;
-  return o;
-}
 
 // An agent for `env`'s spaces in a worker; `host` as in AgentSpec.
 inline std::unique_ptr<IsolatedAgent> spawn(const std::string& so, const char* id, Params params,
