@@ -1,5 +1,5 @@
-// The environment through its C++ class and through the C ABI (dlopen of
-// librl_curling.so, loaded by the host's loader): spaces, seeds, observation, metrics, rewards,
+// The environment through its C++ class and through the C ABI
+// (librl_curling.so, loaded by the host's loader): spaces, seeds, observation, metrics, rewards,
 // parameter errors, the PNG picture.
 #include <rl/plugin.h>
 
