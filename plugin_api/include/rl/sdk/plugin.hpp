@@ -197,12 +197,6 @@ constexpr rl_plugin_descriptor_t env_descriptor(const char* id, const char* name
 
 namespace detail {
 
-inline int64_t ostream_write(const rl_ostream_t* s, const void* data, uint64_t size) {
-  auto* out = static_cast<std::string*>(s->ctx);
-  out->append(static_cast<const char*>(data), size);
-  return static_cast<int64_t>(size);
-}
-
 inline rl_status_t copy_metrics(const std::vector<Metric>& metrics, rl_metric_t* out,
                                 size_t capacity, size_t* count) {
   *count = metrics.size();
