@@ -4,17 +4,15 @@
 // pointers. Target (issue 4): >= 1,000,000 steps/s on one core.
 //
 //   build-driving/bin/bench_driving [--benchmark_min_time=2]
-#include "c_params.hpp"
-
-#include <rl/plugin.h>
-
 #include <benchmark/benchmark.h>
-
 #include <dlfcn.h>
+#include <rl/plugin.h>
 
 #include <cstdio>
 #include <cstdlib>
 #include <string>
+
+#include "c_params.hpp"
 
 namespace {
 
@@ -27,7 +25,8 @@ struct Plugin {
     const std::string path = std::string(RL_PLUGIN_DIR) + "/librl_driving.so";
     handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
     if (handle == nullptr) fail(dlerror());
-    const auto* entry = static_cast<const rl_plugin_entry_t*>(dlsym(handle, RL_PLUGIN_ENTRY_SYMBOL));
+    const auto* entry =
+        static_cast<const rl_plugin_entry_t*>(dlsym(handle, RL_PLUGIN_ENTRY_SYMBOL));
     if (entry == nullptr) fail("no rl_plugin_entry");
     factory = static_cast<const rl_plugin_factory_t*>(entry->get_factory(RL_PLUGIN_FACTORY_ID));
     descriptor = factory->descriptor(factory, 0);
@@ -71,8 +70,8 @@ void run_steps(benchmark::State& state, rl::test::CParams& params) {
       in_episode = 0;
     }
   }
-  state.counters["steps/s"] = benchmark::Counter(static_cast<double>(state.iterations()),
-                                                 benchmark::Counter::kIsRate);
+  state.counters["steps/s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
   env->destroy(env);
 }
 
@@ -99,8 +98,8 @@ void BM_DrivingReset(benchmark::State& state) {
     env->reset(env, ++seed, obs, 5, &err);
     benchmark::DoNotOptimize(obs);
   }
-  state.counters["resets/s"] = benchmark::Counter(static_cast<double>(state.iterations()),
-                                                  benchmark::Counter::kIsRate);
+  state.counters["resets/s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
   env->destroy(env);
 }
 BENCHMARK(BM_DrivingReset);

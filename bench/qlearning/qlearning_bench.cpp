@@ -12,18 +12,16 @@
 //                         representation alone costs.
 // Reported: environment steps per second of training; the target ratio is
 // plugins / monolithic.
-#include <gridworld_env.hpp>
+#include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <chrono>
+#include <gridworld_env.hpp>
 #include <rl/host/registry.hpp>
 #include <rl/host/runner.hpp>
 #include <rl/host/scenario.hpp>
 #include <rl/host/seeds.hpp>
 #include <rl/sdk.hpp>
-
-#include <benchmark/benchmark.h>
-
-#include <algorithm>
-#include <chrono>
 #include <string>
 #include <vector>
 
@@ -85,8 +83,8 @@ void BM_QLearningMonolithic(benchmark::State& state, bool doubles) {
       uint32_t st = start;
       for (int64_t t = 0; t < max_steps; ++t) {
         if (doubles) st = through_double(st);
-        uint32_t a = agent_rng.uniform() < epsilon ? static_cast<uint32_t>(agent_rng.below(A))
-                                                   : greedy(st);
+        uint32_t a =
+            agent_rng.uniform() < epsilon ? static_cast<uint32_t>(agent_rng.below(A)) : greedy(st);
         if (doubles) a = through_double(a);
         const auto& o = dynamics.sample(st, a, env_rng.uniform());
         const uint32_t next = doubles ? through_double(o.next) : o.next;
@@ -108,12 +106,12 @@ void BM_QLearningMonolithic(benchmark::State& state, bool doubles) {
 
 }  // namespace
 
-#define RL_QLEARNING_BENCH(name, function, flag)                                            \
-  BENCHMARK_CAPTURE(function, name, flag)                                                  \
-      ->UseManualTime()                                                                    \
-      ->Iterations(1)                                                                      \
-      ->Repetitions(7)                                                                     \
-      ->ReportAggregatesOnly(true)                                                         \
+#define RL_QLEARNING_BENCH(name, function, flag) \
+  BENCHMARK_CAPTURE(function, name, flag)        \
+      ->UseManualTime()                          \
+      ->Iterations(1)                            \
+      ->Repetitions(7)                           \
+      ->ReportAggregatesOnly(true)               \
       ->Unit(benchmark::kMillisecond)
 RL_QLEARNING_BENCH(plugins, BM_QLearningPlugins, true);
 RL_QLEARNING_BENCH(plugins_doubles, BM_QLearningPlugins, false);

@@ -4,11 +4,10 @@
 // are per CPU second (the machine is shared; wall time is reported beside).
 // RL_NN_KERNELS=generic|avx2|avx512 runs another kernel build (lib_nn).
 //   taskset -c 1 bench_td3 --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
-#include <pendulum.hpp>
-#include <td3.hpp>
-
 #include <benchmark/benchmark.h>
 
+#include <pendulum.hpp>
+#include <td3.hpp>
 #include <vector>
 
 namespace {

@@ -7,7 +7,6 @@
 #include <rl/host/errors.hpp>
 #include <rl/host/results.hpp>
 #include <rl/host/status.hpp>
-
 #include <rl/sdk/streams.hpp>
 
 namespace fs = std::filesystem;

@@ -96,7 +96,8 @@ std::string allowed_text(const rl_param_spec_t& spec) {
   }
   const bool lo = spec.flags & RL_PARAM_HAS_MIN, hi = spec.flags & RL_PARAM_HAS_MAX;
   if (!lo && !hi) return "any";
-  if (lo && hi) return "[" + rl::sdk::format_number(spec.min) + ", " + rl::sdk::format_number(spec.max) + "]";
+  if (lo && hi)
+    return "[" + rl::sdk::format_number(spec.min) + ", " + rl::sdk::format_number(spec.max) + "]";
   if (lo) return ">= " + rl::sdk::format_number(spec.min);
   return "<= " + rl::sdk::format_number(spec.max);
 }

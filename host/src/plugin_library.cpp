@@ -1,9 +1,8 @@
-#include <rl/host/errors.hpp>
-#include <rl/host/plugin_library.hpp>
-
 #include <dlfcn.h>
 
 #include <cstring>
+#include <rl/host/errors.hpp>
+#include <rl/host/plugin_library.hpp>
 
 namespace rl::host {
 
@@ -13,9 +12,12 @@ std::string version_string(const rl_version_t& v) {
 
 const char* kind_name(uint32_t kind) {
   switch (kind) {
-    case RL_PLUGIN_ENVIRONMENT: return "environment";
-    case RL_PLUGIN_AGENT: return "agent";
-    default: return "unknown";
+    case RL_PLUGIN_ENVIRONMENT:
+      return "environment";
+    case RL_PLUGIN_AGENT:
+      return "agent";
+    default:
+      return "unknown";
   }
 }
 
@@ -30,13 +32,13 @@ std::shared_ptr<PluginLibrary> PluginLibrary::open(const std::string& path) {
   }
   lib->entry_ = static_cast<const rl_plugin_entry_t*>(dlsym(lib->handle_, RL_PLUGIN_ENTRY_SYMBOL));
   if (lib->entry_ == nullptr)
-    throw PluginError("plugin '" + path + "' has no entry symbol '" RL_PLUGIN_ENTRY_SYMBOL
+    throw PluginError("plugin '" + path +
+                      "' has no entry symbol '" RL_PLUGIN_ENTRY_SYMBOL
                       "' (is it an rlhost plugin built with RL_SDK_EXPORT or RL_EXPORT?)");
   const rl_version_t v = lib->entry_->abi_version;
   if (v.major != RL_ABI_VERSION_MAJOR)
     throw PluginError("plugin '" + path + "' was built for ABI " + version_string(v) +
-                      "; this host speaks ABI " +
-                      version_string(rl_version_t RL_ABI_VERSION_INIT) +
+                      "; this host speaks ABI " + version_string(rl_version_t RL_ABI_VERSION_INIT) +
                       " (the major versions must match: rebuild the plugin against this SDK)");
   if (lib->entry_->get_factory == nullptr)
     throw PluginError("plugin '" + path + "': the entry's get_factory is NULL");

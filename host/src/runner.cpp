@@ -8,9 +8,9 @@
 #include <rl/host/seeds.hpp>
 #include <rl/host/spaces.hpp>
 #include <rl/host/status.hpp>
+#include <rl/sdk/streams.hpp>
 
 #include "progress.hpp"
-#include <rl/sdk/streams.hpp>
 #include "suggest.hpp"
 
 namespace rl::host {

@@ -5,33 +5,32 @@
  * the one exported entry, a factory with a descriptor and a parameter
  * schema, errors as values, call-order checks, and explicit ownership. */
 #include <rl/plugin.h>
-
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 typedef struct {
-  uint64_t state;      /* xorshift64* state, never 0 */
+  uint64_t state; /* xorshift64* state, never 0 */
   uint64_t n_actions;
   int in_episode;
-  rl_agent_t agent;    /* the C view handed to the host */
+  rl_agent_t agent; /* the C view handed to the host */
 } c_random;
 
-static void fail(rl_error_t *err, const char *message) {
+static void fail(rl_error_t* err, const char* message) {
   snprintf(err->message, sizeof err->message, "c_random: %s", message);
 }
 
-static uint64_t next_u64(c_random *self) {
+static uint64_t next_u64(c_random* self) {
   self->state ^= self->state >> 12;
   self->state ^= self->state << 25;
   self->state ^= self->state >> 27;
   return self->state * 0x2545F4914F6CDD1DULL;
 }
 
-static void destroy(const rl_agent_t *agent) { free(agent->data); }
+static void destroy(const rl_agent_t* agent) { free(agent->data); }
 
-static rl_status_t begin_episode(const rl_agent_t *agent, uint8_t training, rl_error_t *err) {
-  c_random *self = agent->data;
+static rl_status_t begin_episode(const rl_agent_t* agent, uint8_t training, rl_error_t* err) {
+  c_random* self = agent->data;
   (void)training;
   if (self->in_episode) {
     fail(err, "begin_episode inside an episode");
@@ -41,9 +40,10 @@ static rl_status_t begin_episode(const rl_agent_t *agent, uint8_t training, rl_e
   return RL_STATUS_OK;
 }
 
-static rl_status_t act(const rl_agent_t *agent, const double *observation, size_t observation_length,
-                       uint8_t explore, double *action, size_t action_length, rl_error_t *err) {
-  c_random *self = agent->data;
+static rl_status_t act(const rl_agent_t* agent, const double* observation,
+                       size_t observation_length, uint8_t explore, double* action,
+                       size_t action_length, rl_error_t* err) {
+  c_random* self = agent->data;
   (void)observation;
   (void)observation_length;
   (void)explore;
@@ -59,9 +59,9 @@ static rl_status_t act(const rl_agent_t *agent, const double *observation, size_
   return RL_STATUS_OK;
 }
 
-static rl_status_t observe(const rl_agent_t *agent, const rl_transition_t *transition,
-                           rl_error_t *err) {
-  c_random *self = agent->data;
+static rl_status_t observe(const rl_agent_t* agent, const rl_transition_t* transition,
+                           rl_error_t* err) {
+  c_random* self = agent->data;
   (void)transition;
   if (!self->in_episode) {
     fail(err, "observe outside an episode");
@@ -70,8 +70,8 @@ static rl_status_t observe(const rl_agent_t *agent, const rl_transition_t *trans
   return RL_STATUS_OK; /* a random agent learns nothing */
 }
 
-static rl_status_t end_episode(const rl_agent_t *agent, uint32_t reason, rl_error_t *err) {
-  c_random *self = agent->data;
+static rl_status_t end_episode(const rl_agent_t* agent, uint32_t reason, rl_error_t* err) {
+  c_random* self = agent->data;
   (void)reason;
   if (!self->in_episode) {
     fail(err, "end_episode outside an episode");
@@ -81,30 +81,36 @@ static rl_status_t end_episode(const rl_agent_t *agent, uint32_t reason, rl_erro
   return RL_STATUS_OK;
 }
 
-static const void *get_extension(const rl_agent_t *agent, const char *id) {
+static const void* get_extension(const rl_agent_t* agent, const char* id) {
   (void)agent;
   (void)id;
   return NULL; /* no optional capabilities */
 }
 
 static const rl_plugin_descriptor_t descriptor = {
-    RL_ABI_VERSION_INIT, "c_random", "Random (C)", "1.0.0", RL_PLUGIN_AGENT,
-    "Uniformly random discrete actions; a complete plugin in plain C.", NULL, 0};
+    RL_ABI_VERSION_INIT,
+    "c_random",
+    "Random (C)",
+    "1.0.0",
+    RL_PLUGIN_AGENT,
+    "Uniformly random discrete actions; a complete plugin in plain C.",
+    NULL,
+    0};
 
-static uint32_t count(const rl_plugin_factory_t *factory) {
+static uint32_t count(const rl_plugin_factory_t* factory) {
   (void)factory;
   return 1;
 }
 
-static const rl_plugin_descriptor_t *get_descriptor(const rl_plugin_factory_t *factory,
+static const rl_plugin_descriptor_t* get_descriptor(const rl_plugin_factory_t* factory,
                                                     uint32_t index) {
   (void)factory;
   return index == 0 ? &descriptor : NULL;
 }
 
-static rl_status_t create_env(const rl_plugin_factory_t *factory, const char *id,
-                              const rl_params_t *params, const rl_host_t *host, rl_env_t **out,
-                              rl_error_t *err) {
+static rl_status_t create_env(const rl_plugin_factory_t* factory, const char* id,
+                              const rl_params_t* params, const rl_host_t* host, rl_env_t** out,
+                              rl_error_t* err) {
   (void)factory;
   (void)id;
   (void)params;
@@ -114,11 +120,11 @@ static rl_status_t create_env(const rl_plugin_factory_t *factory, const char *id
   return RL_STATUS_INVALID_ARGUMENT;
 }
 
-static rl_status_t create_agent(const rl_plugin_factory_t *factory, const char *id,
-                                const rl_params_t *params, const rl_space_t *observation_space,
-                                const rl_space_t *action_space, const rl_host_t *host,
-                                uint64_t seed, rl_agent_t **out, rl_error_t *err) {
-  c_random *self;
+static rl_status_t create_agent(const rl_plugin_factory_t* factory, const char* id,
+                                const rl_params_t* params, const rl_space_t* observation_space,
+                                const rl_space_t* action_space, const rl_host_t* host,
+                                uint64_t seed, rl_agent_t** out, rl_error_t* err) {
+  c_random* self;
   (void)factory;
   (void)params;
   (void)observation_space;
@@ -152,7 +158,7 @@ static rl_status_t create_agent(const rl_plugin_factory_t *factory, const char *
 
 static const rl_plugin_factory_t factory = {count, get_descriptor, create_env, create_agent};
 
-static const void *get_factory(const char *factory_id) {
+static const void* get_factory(const char* factory_id) {
   return strcmp(factory_id, RL_PLUGIN_FACTORY_ID) == 0 ? &factory : NULL;
 }
 

@@ -14,9 +14,8 @@ struct PolicyIterationRun {
 
 // Alternates evaluation of π (in place, until Δ < θ or `max_sweeps`) and
 // greedy improvement until π is stable. Starts from the given v and π.
-PolicyIterationRun policy_iteration(const Mdp& mdp, double gamma, double theta,
-                                    uint64_t max_sweeps, std::vector<double>& v,
-                                    std::vector<int64_t>& pi);
+PolicyIterationRun policy_iteration(const Mdp& mdp, double gamma, double theta, uint64_t max_sweeps,
+                                    std::vector<double>& v, std::vector<int64_t>& pi);
 
 // The `policy_iteration` agent: plans from π(s) = 0, V(s) = 0, then acts
 // greedily with respect to the final V (ties: lowest action index).

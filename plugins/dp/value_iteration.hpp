@@ -14,8 +14,8 @@ Sweeps value_iteration(const Mdp& mdp, double gamma, double theta, uint64_t max_
 // (ties: lowest action index).
 class ValueIteration : public PlanningAgent {
  public:
-  ValueIteration(const sdk::Params& params, const sdk::Space& observation,
-                 const sdk::Space& action, const sdk::Host& host, uint64_t seed);
+  ValueIteration(const sdk::Params& params, const sdk::Space& observation, const sdk::Space& action,
+                 const sdk::Host& host, uint64_t seed);
 };
 
 }  // namespace rl::dp

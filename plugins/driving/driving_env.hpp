@@ -6,15 +6,13 @@
 // in [-1, 1]^2, scaled by max_steer and max_accel.
 #pragma once
 
-#include "driving_config.hpp"
-#include "reward.hpp"
-
-#include <vehicle/bicycle_model.hpp>
-
 #include <rl/sdk.hpp>
-
 #include <string>
 #include <vector>
+#include <vehicle/bicycle_model.hpp>
+
+#include "driving_config.hpp"
+#include "reward.hpp"
 
 namespace rl::driving {
 

@@ -3,10 +3,10 @@
 // actions over time.
 #pragma once
 
-#include "driving_config.hpp"
-
 #include <string>
 #include <vector>
+
+#include "driving_config.hpp"
 
 namespace rl::driving {
 

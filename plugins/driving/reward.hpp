@@ -3,9 +3,9 @@
 //         - c_delta (delta/max_steer)^2 - c_a (a_x/max_accel)^2 - I_fail
 #pragma once
 
-#include "driving_config.hpp"
-
 #include <cmath>
+
+#include "driving_config.hpp"
 
 namespace rl::driving {
 

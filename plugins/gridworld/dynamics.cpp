@@ -9,19 +9,22 @@ struct Dynamics::Landing {
 };
 
 // The reward is that of the cell entered or stayed in.
-Dynamics::Landing Dynamics::enter(uint32_t cell, const Layout& layout,
-                                  const Config& config) const {
+Dynamics::Landing Dynamics::enter(uint32_t cell, const Layout& layout, const Config& config) const {
   switch (layout.at(cell)) {
     case Cell::Target:
       return {cell, config.reward_target, config.target_terminal, true, false};
     case Cell::Trap:
       switch (config.trap) {
-        case TrapMode::Penalty: return {cell, config.reward_trap, false, false, true};
-        case TrapMode::Terminal: return {cell, config.reward_trap, true, false, true};
-        case TrapMode::Restart: return {layout.start(), config.reward_trap, false, false, true};
+        case TrapMode::Penalty:
+          return {cell, config.reward_trap, false, false, true};
+        case TrapMode::Terminal:
+          return {cell, config.reward_trap, true, false, true};
+        case TrapMode::Restart:
+          return {layout.start(), config.reward_trap, false, false, true};
       }
       break;
-    default: break;
+    default:
+      break;
   }
   return {cell, config.reward_step, false, false, false};
 }

@@ -3,14 +3,14 @@
 // the tabular model reads the same tables, so the two cannot disagree.
 #pragma once
 
-#include "config.hpp"
-#include "layout.hpp"
-
 #include <rl/plugin.h>
 
 #include <array>
 #include <cstdint>
 #include <vector>
+
+#include "config.hpp"
+#include "layout.hpp"
 
 namespace rl::gridworld {
 
@@ -20,11 +20,11 @@ enum Action : uint32_t { Up = 0, Right = 1, Down = 2, Left = 3, Stay = 4 };
 struct Outcome {
   double cumulative;  // P(this outcome or an earlier one of the same (s, a))
   double reward;
-  uint32_t next;      // the agent's cell afterwards (S after a restart trap)
-  uint8_t terminal;   // the episode ends
-  uint8_t success;    // the agent is on a target
-  uint8_t trap;       // the step entered (or stayed in) a trap
-  uint8_t boundary;   // the move hit the edge or a wall
+  uint32_t next;     // the agent's cell afterwards (S after a restart trap)
+  uint8_t terminal;  // the episode ends
+  uint8_t success;   // the agent is on a target
+  uint8_t trap;      // the step entered (or stayed in) a trap
+  uint8_t boundary;  // the move hit the edge or a wall
 };
 
 class Dynamics {
@@ -63,9 +63,9 @@ class Dynamics {
 
   uint32_t states_, actions_;
   std::vector<uint8_t> dead_;
-  std::vector<Choice> step_;                   // [state * actions + action]
-  std::vector<rl_model_outcome_t> model_;      // merged, concatenated
-  std::vector<uint32_t> model_begin_;          // [state * actions + action], size + 1
+  std::vector<Choice> step_;               // [state * actions + action]
+  std::vector<rl_model_outcome_t> model_;  // merged, concatenated
+  std::vector<uint32_t> model_begin_;      // [state * actions + action], size + 1
 };
 
 }  // namespace rl::gridworld

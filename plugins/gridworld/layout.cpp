@@ -16,7 +16,8 @@ std::string position(size_t row, size_t col) {
 }  // namespace
 
 Layout::Layout(const std::vector<std::string>& rows) {
-  if (rows.empty()) throw sdk::invalid_argument("gridworld: 'layout' is empty; give at least one row");
+  if (rows.empty())
+    throw sdk::invalid_argument("gridworld: 'layout' is empty; give at least one row");
   const size_t width = rows[0].size();
   if (width == 0) throw sdk::invalid_argument("gridworld: 'layout' row 0 is empty");
   if (rows.size() * width > kMaxCells)
@@ -35,27 +36,35 @@ Layout::Layout(const std::vector<std::string>& rows) {
     for (size_t c = 0; c < width; ++c) {
       const char ch = rows[r][c];
       switch (ch) {
-        case '.': case '#': case 'X': break;
-        case 'G': have_target = true; break;
+        case '.':
+        case '#':
+        case 'X':
+          break;
+        case 'G':
+          have_target = true;
+          break;
         case 'S':
           if (have_start)
             throw sdk::invalid_argument("gridworld: 'layout' has a second start 'S' at " +
                                         position(r, c) + " (the first is at " +
-                                        position(start_row, start_col) + "); exactly one is allowed");
+                                        position(start_row, start_col) +
+                                        "); exactly one is allowed");
           have_start = true;
           start_row = r;
           start_col = c;
           break;
         default:
-          throw sdk::invalid_argument("gridworld: 'layout' has the character '" + std::string(1, ch) +
-                                      "' at " + position(r, c) +
-                                      "; allowed are S (start), G (target), X (trap), # (wall), . (free)");
+          throw sdk::invalid_argument(
+              "gridworld: 'layout' has the character '" + std::string(1, ch) + "' at " +
+              position(r, c) + "; allowed are S (start), G (target), X (trap), # (wall), . (free)");
       }
       cells_.push_back(static_cast<Cell>(ch));
     }
   }
-  if (!have_start) throw sdk::invalid_argument("gridworld: 'layout' has no start 'S'; exactly one is needed");
-  if (!have_target) throw sdk::invalid_argument("gridworld: 'layout' has no target 'G'; at least one is needed");
+  if (!have_start)
+    throw sdk::invalid_argument("gridworld: 'layout' has no start 'S'; exactly one is needed");
+  if (!have_target)
+    throw sdk::invalid_argument("gridworld: 'layout' has no target 'G'; at least one is needed");
   rows_ = static_cast<uint32_t>(rows.size());
   cols_ = static_cast<uint32_t>(width);
   start_ = static_cast<uint32_t>(start_row * width + start_col);

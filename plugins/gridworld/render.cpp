@@ -9,11 +9,16 @@ constexpr const char* kReverse = "\x1b[7m";
 
 const char* colour(Cell cell) {
   switch (cell) {
-    case Cell::Target: return "\x1b[1;32m";  // bold green
-    case Cell::Trap: return "\x1b[1;31m";    // bold red
-    case Cell::Wall: return "\x1b[90m";      // grey
-    case Cell::Start: return "\x1b[1m";      // bold
-    case Cell::Free: break;
+    case Cell::Target:
+      return "\x1b[1;32m";  // bold green
+    case Cell::Trap:
+      return "\x1b[1;31m";  // bold red
+    case Cell::Wall:
+      return "\x1b[90m";  // grey
+    case Cell::Start:
+      return "\x1b[1m";  // bold
+    case Cell::Free:
+      break;
   }
   return "";
 }
@@ -33,8 +38,9 @@ std::string render(const Layout& layout, uint32_t agent) {
     }
     out += '\n';
   }
-  out += "agent: state " + std::to_string(agent) + " (row " + std::to_string(agent / layout.cols()) +
-         ", column " + std::to_string(agent % layout.cols()) + ")\n";
+  out += "agent: state " + std::to_string(agent) + " (row " +
+         std::to_string(agent / layout.cols()) + ", column " +
+         std::to_string(agent % layout.cols()) + ")\n";
   return out;
 }
 

@@ -1,9 +1,9 @@
 // ANSI text picture of a grid world with the agent on it.
 #pragma once
 
-#include "layout.hpp"
-
 #include <string>
+
+#include "layout.hpp"
 
 namespace rl::gridworld {
 

@@ -1,11 +1,10 @@
 // Builds the feature family a Config names over an observation box.
 #pragma once
 
-#include "config.hpp"
-
+#include <memory>
 #include <rl/features/feature_vector.hpp>
 
-#include <memory>
+#include "config.hpp"
 
 namespace rl::linear_td {
 

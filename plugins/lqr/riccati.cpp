@@ -1,9 +1,7 @@
 #include "riccati.hpp"
 
-#include <rl/sdk/error.hpp>
-
 #include <Eigen/Cholesky>
-
+#include <rl/sdk/error.hpp>
 #include <string>
 
 namespace rl::lqr {

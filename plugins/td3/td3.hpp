@@ -17,14 +17,13 @@
 // exploration, replay sampling and smoothing noise.
 #pragma once
 
-#include "config.hpp"
-
+#include <cstdint>
 #include <rl/nn/nn.hpp>
 #include <rl/sdk.hpp>
-
-#include <cstdint>
 #include <span>
 #include <vector>
+
+#include "config.hpp"
 
 namespace rl::td3 {
 
@@ -35,8 +34,7 @@ class Td3 : public sdk::Agent, public sdk::Checkpointable, public sdk::TrainingM
 
   Td3(const sdk::Params& params, const sdk::Space& observation, const sdk::Space& action,
       const sdk::Host& host, uint64_t seed);
-  Td3(const Config& config, const sdk::Space& observation, const sdk::Space& action,
-      uint64_t seed);
+  Td3(const Config& config, const sdk::Space& observation, const sdk::Space& action, uint64_t seed);
 
   void act(std::span<const double> observation, bool explore, std::span<double> action) override;
   void observe(const sdk::Transition& transition) override;

@@ -1,12 +1,10 @@
 // The checker's pieces used directly: the ELF symbol reader and the
 // descriptor checks.
-#include <rl/host/check.hpp>
-
-#include <catch2/catch.hpp>
-
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
+#include <rl/host/check.hpp>
 
 using namespace rl::host::check;
 
@@ -27,7 +25,8 @@ const Line* find(const Report& r, const std::string& check) {
 TEST_CASE("exported_symbols reads .dynsym", "[check]") {
   CHECK(exported_symbols(std::string(RL_PLUGIN_DIR) + "/librl_gridworld.so") ==
         std::vector<std::string>{"rl_plugin_entry"});
-  const auto extra = exported_symbols(std::string(RL_TEST_PLUGIN_DIR) + "/librl_check_extra_symbol.so");
+  const auto extra =
+      exported_symbols(std::string(RL_TEST_PLUGIN_DIR) + "/librl_check_extra_symbol.so");
   CHECK(has(extra, "rl_plugin_entry"));
   CHECK(has(extra, "rl_debug_calls"));
   CHECK_FALSE(has(extra, "printf"));  // imported, not exported
@@ -41,13 +40,15 @@ TEST_CASE("exported_symbols reads .dynsym", "[check]") {
 TEST_CASE("check_descriptor: a sound descriptor passes every line", "[check]") {
   static const char* const kChoices[] = {"a", "b", nullptr};
   const rl_param_spec_t params[] = {
-      {"alpha", RL_PARAM_REAL, RL_PARAM_HAS_MIN | RL_PARAM_HAS_MAX, 0, 1, "0.5", nullptr, "Step size."},
+      {"alpha", RL_PARAM_REAL, RL_PARAM_HAS_MIN | RL_PARAM_HAS_MAX, 0, 1, "0.5", nullptr,
+       "Step size."},
       {"mode", RL_PARAM_STRING, 0, 0, 0, "\"b\"", kChoices, "Mode."},
       {"hidden", RL_PARAM_INT_LIST, 0, 0, 0, "[64, 64]", nullptr, "Layers."},
-      {"policy", RL_PARAM_INT_LIST, RL_PARAM_REQUIRED, 0, 0, nullptr, nullptr, "One action per state."},
+      {"policy", RL_PARAM_INT_LIST, RL_PARAM_REQUIRED, 0, 0, nullptr, nullptr,
+       "One action per state."},
   };
-  const rl_plugin_descriptor_t d{RL_ABI_VERSION_INIT, "my_agent", "Mine", "2.1.0-beta.1", RL_PLUGIN_AGENT,
-                                 "A test.", params, 4};
+  const rl_plugin_descriptor_t d{RL_ABI_VERSION_INIT, "my_agent", "Mine", "2.1.0-beta.1",
+                                 RL_PLUGIN_AGENT,     "A test.",  params, 4};
   Report r;
   check_descriptor(d, r);
   INFO(r.lines().size());
@@ -62,7 +63,8 @@ TEST_CASE("check_descriptor: each broken field fails its own line", "[check]") {
   const rl_param_spec_t params[] = {
       {"x", RL_PARAM_REAL, 0, 0, 0, "[1, 2]", nullptr, "A list where a real belongs."},
       {"y", 99, 0, 0, 0, nullptr, nullptr, "Unknown type."},
-      {"z", RL_PARAM_REAL, RL_PARAM_HAS_MIN | RL_PARAM_HAS_MAX, 2, 1, nullptr, nullptr, "min > max."},
+      {"z", RL_PARAM_REAL, RL_PARAM_HAS_MIN | RL_PARAM_HAS_MAX, 2, 1, nullptr, nullptr,
+       "min > max."},
       {"w", RL_PARAM_REAL, 0, 0, 0, "0.1", nullptr, nullptr},
       {"x", RL_PARAM_BOOL, 0, 0, 0, "true", nullptr, "Declared twice."},
   };
@@ -77,7 +79,8 @@ TEST_CASE("check_descriptor: each broken field fails its own line", "[check]") {
   }
   CHECK(find(r, "descriptor.text")->detail == "missing name");
   size_t failed_params = 0;
-  for (const auto& l : r.lines()) failed_params += l.check.rfind("param.", 0) == 0 && l.verdict == Verdict::Fail;
+  for (const auto& l : r.lines())
+    failed_params += l.check.rfind("param.", 0) == 0 && l.verdict == Verdict::Fail;
   CHECK(failed_params == 5);
   CHECK(find(r, "param.y")->detail.find("type 99") != std::string::npos);
   CHECK(find(r, "param.z")->detail.find("min > max") != std::string::npos);
@@ -97,5 +100,6 @@ TEST_CASE("Report: verdicts, counts and one line per check", "[check]") {
   CHECK(r.count(Verdict::Pass) == 1);
   CHECK(r.count(Verdict::Skip) == 1);
   CHECK(r.count(Verdict::Fail) == 1);
-  CHECK(seen == std::vector<std::string>{"PASS [lib] a: fine", "SKIP [lib] b: why", "FAIL [p] c: two lines"});
+  CHECK(seen == std::vector<std::string>{"PASS [lib] a: fine", "SKIP [lib] b: why",
+                                         "FAIL [p] c: two lines"});
 }

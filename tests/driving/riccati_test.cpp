@@ -2,9 +2,7 @@
 #include "riccati.hpp"
 
 #include <Eigen/Eigenvalues>
-
 #include <catch2/catch.hpp>
-
 #include <cmath>
 
 using rl::lqr::solve_dare;

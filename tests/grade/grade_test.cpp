@@ -90,7 +90,8 @@ void require_no_process_left(const std::set<long>& uids) {
 // A report without what differs from run to run: times, memory, and the
 // protections (which name each worker's own uid).
 json without_times(const json& j) {
-  return rl_test_cli::without_keys(j, {"cpu_seconds", "wall_seconds", "peak_memory_bytes", "protections"});
+  return rl_test_cli::without_keys(
+      j, {"cpu_seconds", "wall_seconds", "peak_memory_bytes", "protections"});
 }
 
 size_t records_in(const std::string& dir) {
@@ -309,9 +310,10 @@ TEST_CASE("grade: a dynamic-programming submission plans on the model carried to
   // the host, which an isolated agent now gets too; it checks the model's
   // BUFFER_TOO_SMALL contract in its worker, and walks the lecture's world in 4 moves.
   const std::string out = work_dir("dp");
-  const std::string scenario = std::string(RL_SOURCE_DIR) + "/scenarios/tabular/lecture3x3-value-iteration.toml";
-  REQUIRE(sh(kHost + " grade --agent " + iso("iso_planner") + " " + scenario + " --seeds 2" + kRoomy +
-             " --out " + out + " --quiet") == 0);
+  const std::string scenario =
+      std::string(RL_SOURCE_DIR) + "/scenarios/tabular/lecture3x3-value-iteration.toml";
+  REQUIRE(sh(kHost + " grade --agent " + iso("iso_planner") + " " + scenario + " --seeds 2" +
+             kRoomy + " --out " + out + " --quiet") == 0);
   const json report = json::parse(read(out + "/iso_planner/report.json"));
   REQUIRE(report["runs"].size() == 2);
   for (const auto& run : report["runs"]) {

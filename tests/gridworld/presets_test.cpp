@@ -1,10 +1,9 @@
 // The presets: maps and rules as the lecture and Gymnasium define them, and
 // explicit parameters overriding a preset.
-#include "test_support.hpp"
-
+#include <algorithm>
 #include <catch2/catch.hpp>
 
-#include <algorithm>
+#include "test_support.hpp"
 
 using namespace rl::gridworld;
 using gridworld_test::ParamList;
@@ -25,8 +24,8 @@ std::vector<std::string> from_gymnasium(std::vector<std::string> rows) {
 TEST_CASE("preset lecture3x3: traps s5 and s7, target s9, 5 actions, rewards -1/-1/+1/0") {
   const GridWorld env(preset("lecture3x3"));
   CHECK(env.layout().text() == std::vector<std::string>{"S..", ".X.", "X.G"});
-  CHECK(env.layout().at(4) == Cell::Trap);  // s5
-  CHECK(env.layout().at(6) == Cell::Trap);  // s7
+  CHECK(env.layout().at(4) == Cell::Trap);    // s5
+  CHECK(env.layout().at(6) == Cell::Trap);    // s7
   CHECK(env.layout().at(8) == Cell::Target);  // s9
   const Config& c = env.config();
   CHECK(c.actions == 5);
@@ -43,7 +42,8 @@ TEST_CASE("preset frozenlake4x4 and 8x8: Gymnasium's maps, slippery, holes termi
   const auto four = from_gymnasium({"SFFF", "FHFH", "FFFH", "HFFG"});
   const auto eight = from_gymnasium({"SFFFFFFF", "FFFFFFFF", "FFFHFFFF", "FFFFFHFF", "FFFHFFFF",
                                      "FHHFFFHF", "FHFFHFHF", "FFFHFFFG"});
-  for (const auto& [name, map] : {std::pair{"frozenlake4x4", four}, std::pair{"frozenlake8x8", eight}}) {
+  for (const auto& [name, map] :
+       {std::pair{"frozenlake4x4", four}, std::pair{"frozenlake8x8", eight}}) {
     INFO(name);
     const GridWorld env(preset(name));
     CHECK(env.layout().text() == map);
@@ -108,7 +108,7 @@ TEST_CASE("preset cliffwalking: 4x12, the optimal path returns -13") {
   GridWorld env(preset("cliffwalking"));
   REQUIRE(env.layout().rows() == 4);
   REQUIRE(env.layout().cols() == 12);
-  CHECK(env.reset(1) == 36);  // bottom left
+  CHECK(env.reset(1) == 36);                   // bottom left
   CHECK(env.layout().at(47) == Cell::Target);  // bottom right
   for (uint32_t col = 1; col < 11; ++col) CHECK(env.layout().at(36 + col) == Cell::Trap);
   double total = 0;
@@ -142,8 +142,8 @@ TEST_CASE("preset cliffwalking: the cliff pays -100 and restarts, a bump pays -1
   CHECK(fall.next == 36);
   CHECK(fall.reward == -100.0);
   CHECK_FALSE(fall.terminal);
-  env.step(Up);  // 24
-  env.step(Right);  // 25
+  env.step(Up);                           // 24
+  env.step(Right);                        // 25
   const Outcome& fall2 = env.step(Down);  // 37 is cliff
   CHECK(fall2.next == 36);
   CHECK(fall2.reward == -100.0);

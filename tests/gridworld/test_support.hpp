@@ -2,14 +2,14 @@
 // them over, and a grid world placed on a chosen cell.
 #pragma once
 
-#include "gridworld_env.hpp"
-#include "presets.hpp"
-
 #include <rl/plugin.h>
 
 #include <deque>
 #include <string>
 #include <vector>
+
+#include "gridworld_env.hpp"
+#include "presets.hpp"
 
 namespace gridworld_test {
 

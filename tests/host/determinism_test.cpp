@@ -1,10 +1,9 @@
 // Same scenario and seed: byte-identical episodes.csv and summary.json
 // (apart from the wall-clock figures).
-#include "run_helpers.hpp"
-
 #include <catch2/catch.hpp>
-
 #include <sstream>
+
+#include "run_helpers.hpp"
 
 namespace {
 

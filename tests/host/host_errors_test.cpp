@@ -1,10 +1,9 @@
 // Bad input gives a clear error naming the file, line, plugin or key, and
 // the documented exit status — never a crash or a half-written output.
-#include "run_helpers.hpp"
-
 #include <catch2/catch.hpp>
-
 #include <filesystem>
+
+#include "run_helpers.hpp"
 
 namespace {
 
@@ -52,8 +51,8 @@ TEST_CASE("a good scenario passes with exit status 0 and writes its outputs") {
 
 TEST_CASE("a failed expectation exits 1 and still writes the results") {
   const auto dir = temp_dir("errors_expect");
-  const auto r = rlhost("run " + scenario(dir, "s", kGood) +
-                        " --quiet --out " + dir + "/out --set 'expect.\"eval.mean_return\".min=100'");
+  const auto r = rlhost("run " + scenario(dir, "s", kGood) + " --quiet --out " + dir +
+                        "/out --set 'expect.\"eval.mean_return\".min=100'");
   INFO(r.output);
   REQUIRE(r.exit_status == 1);
   REQUIRE(read_text(dir + "/out/summary.json").find("\"passed\": false") != std::string::npos);
@@ -82,7 +81,8 @@ TEST_CASE("an unknown parameter names file, line and the closest known key") {
 
 TEST_CASE("an unknown scenario key suggests the closest one") {
   const auto dir = temp_dir("errors_unknown_key");
-  const auto r = rlhost("run " + scenario(dir, "bad", replace(kGood, "episodes = 5", "episods = 5")));
+  const auto r =
+      rlhost("run " + scenario(dir, "bad", replace(kGood, "episodes = 5", "episods = 5")));
   INFO(r.output);
   REQUIRE(r.exit_status == 2);
   REQUIRE_THAT(r.output, Catch::Contains("did you mean 'episodes'?"));
@@ -103,7 +103,8 @@ TEST_CASE("a wrong type or an out-of-range value names key, value and allowed ra
 
 TEST_CASE("a missing plugin names the id and suggests the closest") {
   const auto dir = temp_dir("errors_missing");
-  const auto r = rlhost("run " + scenario(dir, "s", replace(kGood, "\"gridworld\"", "\"gridwrld\"")));
+  const auto r =
+      rlhost("run " + scenario(dir, "s", replace(kGood, "\"gridworld\"", "\"gridwrld\"")));
   INFO(r.output);
   REQUIRE(r.exit_status == 2);
   REQUIRE_THAT(r.output, Catch::Contains("'gridwrld'"));
@@ -112,7 +113,8 @@ TEST_CASE("a missing plugin names the id and suggests the closest") {
 
 TEST_CASE("a plugin of the wrong kind is refused") {
   const auto dir = temp_dir("errors_kind");
-  const auto r = rlhost("run " + scenario(dir, "s", replace(kGood, "plugin = \"gridworld\"", "plugin = \"random\"")));
+  const auto r = rlhost(
+      "run " + scenario(dir, "s", replace(kGood, "plugin = \"gridworld\"", "plugin = \"random\"")));
   INFO(r.output);
   REQUIRE(r.exit_status == 2);
   REQUIRE_THAT(r.output, Catch::Contains("is an agent, but an environment is needed"));
@@ -144,7 +146,8 @@ TEST_CASE("an agent returning an action outside its space fails the run with exi
                         kTestPlugins + "/librl_test_bad_action.so");
   INFO(r.output);
   REQUIRE(r.exit_status == 3);
-  REQUIRE_THAT(r.output, Catch::Contains("returned the action 5, outside the action space discrete(5)"));
+  REQUIRE_THAT(r.output,
+               Catch::Contains("returned the action 5, outside the action space discrete(5)"));
   REQUIRE_THAT(r.output, Catch::Contains("step 3"));
   REQUIRE_FALSE(std::filesystem::exists(dir + "/out/summary.json"));
 }
@@ -156,16 +159,18 @@ TEST_CASE("the integer calls check actions and states as the double-valued ones 
                   kTestPlugins + "/librl_test_bad_discrete_action.so");
   INFO(r.output);
   CHECK(r.exit_status == 3);
-  CHECK_THAT(r.output, Catch::Contains("returned the action 5, outside the action space discrete(5)"));
+  CHECK_THAT(r.output,
+             Catch::Contains("returned the action 5, outside the action space discrete(5)"));
   CHECK_THAT(r.output, Catch::Contains("step 3"));
   // An environment whose integer step reports a state outside its space.
-  const std::string bad_env = replace(replace(kGood, "plugin = \"gridworld\"",
-                                              "plugin = \"" + kTestPlugins +
-                                                  "/librl_test_bad_state.so\""),
-                                      "preset = \"lecture3x3\"", "");
-  r = rlhost("run " + scenario(dir, "e", replace(bad_env, "plugin = \"random\"",
-                                                 "plugin = \"q_learning\"")) +
-             " --out " + dir + "/out2");
+  const std::string bad_env =
+      replace(replace(kGood, "plugin = \"gridworld\"",
+                      "plugin = \"" + kTestPlugins + "/librl_test_bad_state.so\""),
+              "preset = \"lecture3x3\"", "");
+  r = rlhost(
+      "run " +
+      scenario(dir, "e", replace(bad_env, "plugin = \"random\"", "plugin = \"q_learning\"")) +
+      " --out " + dir + "/out2");
   INFO(r.output);
   CHECK(r.exit_status == 3);
   CHECK_THAT(r.output, Catch::Contains("environment 'bad_state': step returned the observation 4, "
@@ -175,9 +180,9 @@ TEST_CASE("the integer calls check actions and states as the double-valued ones 
 
 TEST_CASE("a plugin's create error is reported with its message") {
   const auto dir = temp_dir("errors_create");
-  const auto r = rlhost("run " + scenario(dir, "s", replace(kGood, "plugin = \"random\"",
-                                                            "plugin = \"constant\"")) +
-                        " --set agent.params.action=[9]");
+  const auto r = rlhost(
+      "run " + scenario(dir, "s", replace(kGood, "plugin = \"random\"", "plugin = \"constant\"")) +
+      " --set agent.params.action=[9]");
   INFO(r.output);
   REQUIRE(r.exit_status == 3);
   REQUIRE_THAT(r.output, Catch::Contains("agent 'constant'"));

@@ -27,9 +27,7 @@ std::string temp_dir(const std::string& name) {
   return dir.string();
 }
 
-void write_text(const std::string& path, const std::string& text) {
-  std::ofstream(path) << text;
-}
+void write_text(const std::string& path, const std::string& text) { std::ofstream(path) << text; }
 
 std::string read_text(const std::string& path) {
   std::ifstream in(path, std::ios::binary);

@@ -1,11 +1,9 @@
 // Dynamic programming and TD results that the lecture and Sutton & Barto
 // state, reproduced through the host, the plugin ABI and the plugins.
+#include <catch2/catch.hpp>
 #include <rl/host/registry.hpp>
 #include <rl/host/runner.hpp>
 #include <rl/host/scenario.hpp>
-
-#include <catch2/catch.hpp>
-
 #include <string>
 #include <vector>
 
@@ -68,10 +66,12 @@ TEST_CASE("lecture 3x3: policy evaluation of pi1 and pi2 at gamma = 1 reproduces
   CHECK(v2[3] == 0.0);
 }
 
-TEST_CASE("FrozenLake 4x4 slippery: value iteration gives V*(start) = 14/17 at gamma 1, 0.5420 at 0.99") {
+TEST_CASE(
+    "FrozenLake 4x4 slippery: value iteration gives V*(start) = 14/17 at gamma 1, 0.5420 at 0.99") {
   const auto at = [](double gamma) {
-    const RunResult r = run("tabular/frozenlake4x4-value-iteration.toml",
-                            {{"agent.params.gamma", std::to_string(gamma)}, {"eval.episodes", "1"}});
+    const RunResult r =
+        run("tabular/frozenlake4x4-value-iteration.toml",
+            {{"agent.params.gamma", std::to_string(gamma)}, {"eval.episodes", "1"}});
     REQUIRE(r.values.has_value());
     return (*r.values)[0];
   };

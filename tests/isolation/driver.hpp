@@ -17,8 +17,10 @@ struct Corridor {
   uint64_t cell = 0;
   double reset() { return static_cast<double>(cell = 0); }
   double step(double action, double& reward, bool& terminated) {
-    if (action >= 1.0) ++cell;
-    else if (cell > 0) --cell;
+    if (action >= 1.0)
+      ++cell;
+    else if (cell > 0)
+      --cell;
     terminated = cell + 1 == length;
     reward = terminated ? 1.0 : 0.0;
     return static_cast<double>(cell);
@@ -41,15 +43,16 @@ struct Corridor {
 
 struct RunResult {
   rl_status_t status = RL_STATUS_OK;
-  std::string message;        // of the first failed call
+  std::string message;  // of the first failed call
   uint64_t steps = 0;
-  std::vector<double> returns;       // one per finished episode
-  std::vector<double> actions;       // every action taken, in order
+  std::vector<double> returns;  // one per finished episode
+  std::vector<double> actions;  // every action taken, in order
 };
 
 // Runs `episodes` episodes (training when `training`), at most `max_steps`
 // each; stops at the first failed call.
-inline RunResult run(const rl_agent_t* agent, Corridor& env, int episodes, int max_steps, bool training) {
+inline RunResult run(const rl_agent_t* agent, Corridor& env, int episodes, int max_steps,
+                     bool training) {
   RunResult r;
   rl_error_t err{};
   auto failed = [&](rl_status_t st) {

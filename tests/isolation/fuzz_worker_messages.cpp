@@ -2,12 +2,12 @@
 // worker's decoder of the host's environment model). The first byte picks
 // the decoder. Built with libFuzzer (-DRL_FUZZ=ON, clang) or as a
 // replay program: `fuzz_worker_messages FILE_OR_DIR...`.
-#include "wire.hpp"
-
 #include <cstddef>
-#include <cstdlib>
 #include <cstdint>
+#include <cstdlib>
 #include <cstring>
+
+#include "wire.hpp"
 
 using namespace rl::isolation;
 
@@ -18,10 +18,18 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   --size;
   try {
     switch (which) {
-      case 0: (void)wire::decode_protections(data, size); break;
-      case 1: (void)wire::decode_loaded(data, size); break;
-      case 2: (void)wire::decode_created(data, size); break;
-      case 3: (void)wire::decode_exit_report(data, size); break;
+      case 0:
+        (void)wire::decode_protections(data, size);
+        break;
+      case 1:
+        (void)wire::decode_loaded(data, size);
+        break;
+      case 2:
+        (void)wire::decode_created(data, size);
+        break;
+      case 3:
+        (void)wire::decode_exit_report(data, size);
+        break;
       case 4: {
         wire::ReplyBytes r{};
         std::memcpy(&r, data, size < sizeof r ? size : sizeof r);
@@ -47,13 +55,16 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
         (void)wire::check_action(a, d);
         break;
       }
-      case 6: (void)wire::decode_ext_reply(data, size); break;
+      case 6:
+        (void)wire::decode_ext_reply(data, size);
+        break;
       case 7: {
         // The host's model, as the worker decodes it; then every (s, a) served.
         const wire::EnvModel m = wire::decode_env_model(data, size);
         for (uint64_t s = 0; s < m.states; ++s)
           for (uint64_t a = 0; a < m.actions; ++a)
-            if (!wire::check_outcomes(m.at(s, a), m.states).empty()) std::abort();  // let through unchecked
+            if (!wire::check_outcomes(m.at(s, a), m.states).empty())
+              std::abort();  // let through unchecked
         break;
       }
       case 8: {
@@ -89,7 +100,8 @@ int main(int argc, char** argv) {
     }
     for (const auto& f : files) {
       std::ifstream in(f, std::ios::binary);
-      const std::vector<uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+      const std::vector<uint8_t> bytes((std::istreambuf_iterator<char>(in)),
+                                       std::istreambuf_iterator<char>());
       LLVMFuzzerTestOneInput(bytes.data(), bytes.size());
       // Every prefix too: truncations are the commonest malformed input.
       for (size_t n = 0; n < bytes.size(); ++n) LLVMFuzzerTestOneInput(bytes.data(), n);

@@ -1,5 +1,10 @@
 // Feature families: tile coding, polynomial, Fourier and RBF bases, the
 // normaliser and per-action stacking, checked against values worked by hand.
+#include <algorithm>
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <limits>
+#include <numbers>
 #include <rl/features/box_normalizer.hpp>
 #include <rl/features/fourier_basis.hpp>
 #include <rl/features/linear_q.hpp>
@@ -7,13 +12,6 @@
 #include <rl/features/rbf_basis.hpp>
 #include <rl/features/tile_coding.hpp>
 #include <rl/sdk.hpp>
-
-#include <catch2/catch.hpp>
-
-#include <algorithm>
-#include <cmath>
-#include <limits>
-#include <numbers>
 #include <set>
 
 using namespace rl::features;
@@ -51,9 +49,9 @@ TEST_CASE("normaliser: maps the box to 0..1, clips outside, refuses unbounded bo
 
   const double inf = std::numeric_limits<double>::infinity();
   const auto box = rl::sdk::Space::box({2}, {-1.0, -inf}, {1.0, inf});
-  REQUIRE_THROWS_WITH(BoxNormalizer::from_space(box, {}, {}, "obs_low", "obs_high"),
-                      Contains("dimension 1 is unbounded") && Contains("obs_low") &&
-                          Contains("obs_high"));
+  REQUIRE_THROWS_WITH(
+      BoxNormalizer::from_space(box, {}, {}, "obs_low", "obs_high"),
+      Contains("dimension 1 is unbounded") && Contains("obs_low") && Contains("obs_high"));
   // Explicit bounds make it usable.
   const auto ok = BoxNormalizer::from_space(box, {-1.0, -5.0}, {1.0, 5.0}, "obs_low", "obs_high");
   REQUIRE(ok.high()[1] == 5.0);
@@ -111,7 +109,7 @@ TEST_CASE("tile coding: asymmetric offsets in 2-D (dimension j displaced by (2j+
   FeatureVector x;
   const double s[] = {0.8, 0.3};
   tc.compute(s, x);
-  REQUIRE(x.index[0] == 0u);                // tiling 0: no shift
+  REQUIRE(x.index[0] == 0u);                 // tiling 0: no shift
   REQUIRE(x.index[1] == 4u + 1u + 2u * 1u);  // tiling 1: column 1, row 1
   // Tiling 2: shifts 2/4 and 6/4 mod 1 = 2/4 → 0.8+0.5 → column 1; 0.3+0.5 → row 0.
   REQUIRE(x.index[2] == 8u + 1u);
@@ -184,15 +182,15 @@ TEST_CASE("polynomial basis: values worked by hand") {
   const double s[] = {1.0, 0.0};  // u = (0.5, 0.5)
   p.compute(s, x);
   const double u1 = 0.5, u2 = 0.5;
-  const std::vector<double> expected = {1,       u1,           u1 * u1,      u2,     u1 * u2,
-                                        u1 * u1 * u2, u2 * u2, u1 * u2 * u2, u1 * u1 * u2 * u2};
+  const std::vector<double> expected = {
+      1, u1, u1 * u1, u2, u1 * u2, u1 * u1 * u2, u2 * u2, u1 * u2 * u2, u1 * u1 * u2 * u2};
   REQUIRE(x.size() == 9u);
   for (size_t i = 0; i < 9; ++i) REQUIRE(x.value[i] == Approx(expected[i]).margin(1e-15));
   const double s2[] = {2.0, -0.5};  // u = (1, 0.25)
   p.compute(s2, x);
-  REQUIRE(x.value[4] == Approx(0.25));      // u1 u2
-  REQUIRE(x.value[8] == Approx(0.0625));    // u1² u2²
-  REQUIRE(x.value[6] == Approx(0.0625));    // u2²
+  REQUIRE(x.value[4] == Approx(0.25));    // u1 u2
+  REQUIRE(x.value[8] == Approx(0.0625));  // u1² u2²
+  REQUIRE(x.value[6] == Approx(0.0625));  // u2²
 }
 
 TEST_CASE("Fourier basis: values worked by hand") {
@@ -203,9 +201,9 @@ TEST_CASE("Fourier basis: values worked by hand") {
   const double s[] = {0.25, 0.5};
   f.compute(s, x);
   REQUIRE(x.value[0] == Approx(1.0));
-  REQUIRE(x.value[1] == Approx(std::sqrt(0.5)));         // cos(π/4)
-  REQUIRE(x.value[2] == Approx(0.0).margin(1e-15));       // cos(π/2)
-  REQUIRE(x.value[3] == Approx(-std::sqrt(0.5)));         // cos(3π/4)
+  REQUIRE(x.value[1] == Approx(std::sqrt(0.5)));     // cos(π/4)
+  REQUIRE(x.value[2] == Approx(0.0).margin(1e-15));  // cos(π/2)
+  REQUIRE(x.value[3] == Approx(-std::sqrt(0.5)));    // cos(3π/4)
   // Order 3 in one dimension at u = 1/3: cos(0), cos(π/3), cos(2π/3), cos(π).
   const FourierBasis g(BoxNormalizer({0.0}, {3.0}), 3);
   const double t[] = {1.0};
@@ -234,8 +232,8 @@ TEST_CASE("RBF basis: values worked by hand") {
   FeatureVector x;
   const double s[] = {0.5, 0.5};
   r.compute(s, x);
-  REQUIRE(x.value[4] == Approx(1.0));                       // the centre itself
-  REQUIRE(x.value[0] == Approx(std::exp(-0.5 / 0.5)));      // ‖(0.5,0.5)‖² = 0.5, 2σ² = 0.5
+  REQUIRE(x.value[4] == Approx(1.0));                   // the centre itself
+  REQUIRE(x.value[0] == Approx(std::exp(-0.5 / 0.5)));  // ‖(0.5,0.5)‖² = 0.5, 2σ² = 0.5
   REQUIRE(x.value[1] == Approx(std::exp(-0.25 / 0.5)));
   REQUIRE_THROWS_WITH(RbfBasis(unit_box(1), 3, 0.0), Contains("'rbf_width' is 0"));
 }

@@ -4,11 +4,9 @@
 // other reward 0; γ = 1. True values v(s) = (s + 1)/10 − 1.
 #pragma once
 
+#include <Eigen/Dense>
 #include <rl/features/feature_vector.hpp>
 #include <rl/sdk/random.hpp>
-
-#include <Eigen/Dense>
-
 #include <vector>
 
 namespace rl::test {

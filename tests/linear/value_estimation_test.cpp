@@ -5,8 +5,8 @@
 //   MC solution     w_MC = argmin VE = (Xᵀ D X)⁻¹ Xᵀ D v_π          (S&B eq. 9.1)
 // with D = diag(η), η the expected visits per episode (the on-policy
 // distribution up to normalisation, which cancels).
-#include "random_walk.hpp"
-
+#include <catch2/catch.hpp>
+#include <cmath>
 #include <rl/features/batch_lstd.hpp>
 #include <rl/features/box_normalizer.hpp>
 #include <rl/features/fourier_basis.hpp>
@@ -14,9 +14,7 @@
 #include <rl/features/incremental_lstd.hpp>
 #include <rl/features/semi_gradient_td0.hpp>
 
-#include <catch2/catch.hpp>
-
-#include <cmath>
+#include "random_walk.hpp"
 
 using namespace rl::features;
 using rl::test::RandomWalk;
@@ -47,7 +45,9 @@ Eigen::MatrixXd aggregation_matrix() {
   return X;
 }
 
-Eigen::MatrixXd feature_matrix(int which) { return which == 0 ? fourier_matrix() : aggregation_matrix(); }
+Eigen::MatrixXd feature_matrix(int which) {
+  return which == 0 ? fourier_matrix() : aggregation_matrix();
+}
 
 Eigen::VectorXd td_fixed_point(const Eigen::MatrixXd& X) {
   const Eigen::MatrixXd D = RandomWalk::visits().asDiagonal();
@@ -109,10 +109,10 @@ TEST_CASE("batch LSTD with the expected transitions equals the model's TD fixed 
   const RandomWalk walk(feature_matrix(which));
   const Eigen::VectorXd w_td = td_fixed_point(walk.X);
   BatchLSTD lstd(walk.X.cols(), 0.0);  // ε = 0: nothing biases the solution
-  feed_expected_episode(walk, lstd, [](BatchLSTD& e, const Eigen::VectorXd& x, double r,
-                                       const Eigen::VectorXd& xn, bool terminal, double weight) {
-    e.add(x, r, xn, terminal, gamma_, weight);
-  });
+  feed_expected_episode(
+      walk, lstd,
+      [](BatchLSTD& e, const Eigen::VectorXd& x, double r, const Eigen::VectorXd& xn, bool terminal,
+         double weight) { e.add(x, r, xn, terminal, gamma_, weight); });
   const Eigen::VectorXd w = lstd.solve();
   REQUIRE((w - w_td).lpNorm<Eigen::Infinity>() < 1e-8);
   // The features cannot represent v_π: the fixed point is not the truth,
@@ -133,16 +133,14 @@ TEST_CASE("incremental LSTD (Sherman–Morrison) equals batch LSTD and the TD fi
   IncrementalLSTD incremental(walk.X.cols(), epsilon);
   BatchLSTD batch(walk.X.cols(), epsilon);
   for (int k = 0; k < K; ++k) {
-    feed_expected_episode(walk, incremental,
-                          [](IncrementalLSTD& e, const Eigen::VectorXd& x, double r,
-                             const Eigen::VectorXd& xn, bool terminal, double weight) {
-                            e.update(x, r, xn, terminal, gamma_, weight);
-                          });
-    feed_expected_episode(walk, batch, [](BatchLSTD& e, const Eigen::VectorXd& x, double r,
-                                          const Eigen::VectorXd& xn, bool terminal,
-                                          double weight) {
-      e.add(x, r, xn, terminal, gamma_, weight);
-    });
+    feed_expected_episode(
+        walk, incremental,
+        [](IncrementalLSTD& e, const Eigen::VectorXd& x, double r, const Eigen::VectorXd& xn,
+           bool terminal, double weight) { e.update(x, r, xn, terminal, gamma_, weight); });
+    feed_expected_episode(
+        walk, batch,
+        [](BatchLSTD& e, const Eigen::VectorXd& x, double r, const Eigen::VectorXd& xn,
+           bool terminal, double weight) { e.add(x, r, xn, terminal, gamma_, weight); });
   }
   const Eigen::VectorXd w_batch = batch.solve();
   INFO("incremental " << incremental.w().transpose() << "\nbatch " << w_batch.transpose()
@@ -165,7 +163,8 @@ TEST_CASE("LSTD on sampled episodes: batch and incremental agree, and approach w
   for (int episode = 0; episode < 10000; ++episode) {
     for (const auto& t : RandomWalk::episode(rng)) {
       const Eigen::VectorXd x = walk.X.row(t.s).transpose();
-      const Eigen::VectorXd xn = t.terminal ? zero : Eigen::VectorXd(walk.X.row(t.s_next).transpose());
+      const Eigen::VectorXd xn =
+          t.terminal ? zero : Eigen::VectorXd(walk.X.row(t.s_next).transpose());
       incremental.update(x, t.reward, xn, t.terminal, gamma_);
       batch.add(x, t.reward, xn, t.terminal, gamma_);
     }

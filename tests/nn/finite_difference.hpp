@@ -1,11 +1,10 @@
 // Central finite differences in double precision, for checking gradients.
 #pragma once
 
+#include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
 #include <functional>
-
-#include <Eigen/Core>
 
 namespace rl::nn::test {
 

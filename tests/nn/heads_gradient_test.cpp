@@ -1,15 +1,13 @@
 // Policy heads: log-probabilities against their formulas, gradients against
 // central finite differences (double).
-#include "finite_difference.hpp"
-
-#include <rl/nn/categorical.hpp>
-#include <rl/nn/gaussian.hpp>
-
 #include <catch2/catch.hpp>
-
 #include <cmath>
 #include <numbers>
+#include <rl/nn/categorical.hpp>
+#include <rl/nn/gaussian.hpp>
 #include <vector>
+
+#include "finite_difference.hpp"
 
 namespace cat = rl::nn::categorical;
 namespace gauss = rl::nn::gaussian;

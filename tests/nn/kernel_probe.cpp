@@ -2,11 +2,11 @@
 // e.g. "avx512 5f3c...". tests/nn runs it under qemu-x86_64 with CPUs that lack
 // AVX-512 or AVX altogether (any AVX instruction there is SIGILL) and natively
 // with RL_NN_KERNELS naming the same build: the hashes must be equal.
-#include "kernel_workload.hpp"
-
 #include <cinttypes>
 #include <cstdio>
 #include <exception>
+
+#include "kernel_workload.hpp"
 
 int main() {
   try {

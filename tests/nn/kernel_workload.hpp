@@ -4,12 +4,11 @@
 // of the final parameters' bits.
 #pragma once
 
-#include <rl/nn/adam.hpp>
-#include <rl/nn/mlp.hpp>
-
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <rl/nn/adam.hpp>
+#include <rl/nn/mlp.hpp>
 #include <vector>
 
 namespace rl::nn::test {

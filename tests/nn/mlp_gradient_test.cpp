@@ -1,11 +1,9 @@
 // Analytic gradients of Mlp against central finite differences (double).
-#include "finite_difference.hpp"
-
+#include <catch2/catch.hpp>
 #include <rl/nn/mlp.hpp>
 
 #include "../../plugins/lib_nn/src/kernels.hpp"
-
-#include <catch2/catch.hpp>
+#include "finite_difference.hpp"
 
 using rl::nn::Activation;
 using rl::nn::Backward;
@@ -47,16 +45,17 @@ void check_network(Activation hidden, Activation output, uint64_t seed) {
   CHECK(relative_error(analytic_theta, numeric_theta) < 1e-6);
 
   Eigen::MatrixXd x = p.x;
-  const Eigen::MatrixXd numeric_x = numerical_gradient(x, [&] {
-    return (net.forward(x).array() * p.c.array()).sum();
-  });
+  const Eigen::MatrixXd numeric_x =
+      numerical_gradient(x, [&] { return (net.forward(x).array() * p.c.array()).sum(); });
   CHECK(relative_error(analytic_x, numeric_x) < 1e-6);
 }
 
 }  // namespace
 
 TEST_CASE("Mlp: parameter and input gradients match central differences") {
-  SECTION("relu hidden, identity output") { check_network(Activation::relu, Activation::identity, 1); }
+  SECTION("relu hidden, identity output") {
+    check_network(Activation::relu, Activation::identity, 1);
+  }
   SECTION("tanh hidden, tanh output") { check_network(Activation::tanh, Activation::tanh, 2); }
   SECTION("relu hidden, tanh output") { check_network(Activation::relu, Activation::tanh, 3); }
   SECTION("identity hidden, identity output") {
@@ -147,13 +146,13 @@ void check_kernels_agree(const rl::nn::kernels::Table<double>& fast) {
     generic.forward(w.data(), b.data(), a.data(), z1.data(), out, in, n, f);
     fast.forward(w.data(), b.data(), a.data(), z2.data(), out, in, n, f);
     CHECK((z1 - z2).cwiseAbs().maxCoeff() < 1e-12);
-    Eigen::MatrixXd d1 = d, d2 = d, gw1 = Eigen::MatrixXd::Zero(out, in), gw2 = gw1,
-                    x1(in, n), x2(in, n);
+    Eigen::MatrixXd d1 = d, d2 = d, gw1 = Eigen::MatrixXd::Zero(out, in), gw2 = gw1, x1(in, n),
+                    x2(in, n);
     Eigen::VectorXd gb1 = Eigen::VectorXd::Zero(out), gb2 = gb1;
     generic.backward(w.data(), a.data(), z1.data(), d1.data(), gw1.data(), gb1.data(), x1.data(),
                      out, in, n, f);
-    fast.backward(w.data(), a.data(), z1.data(), d2.data(), gw2.data(), gb2.data(), x2.data(),
-                  out, in, n, f);
+    fast.backward(w.data(), a.data(), z1.data(), d2.data(), gw2.data(), gb2.data(), x2.data(), out,
+                  in, n, f);
     CHECK((gw1 - gw2).cwiseAbs().maxCoeff() < 1e-12);
     CHECK((gb1 - gb2).cwiseAbs().maxCoeff() < 1e-12);
     CHECK((x1 - x2).cwiseAbs().maxCoeff() < 1e-12);

@@ -1,11 +1,9 @@
 // Adam against its published update, Polyak averaging, and checkpoints.
+#include <catch2/catch.hpp>
+#include <cmath>
 #include <rl/nn/adam.hpp>
 #include <rl/nn/mlp.hpp>
 #include <rl/nn/target.hpp>
-
-#include <catch2/catch.hpp>
-
-#include <cmath>
 #include <string>
 
 using rl::nn::Activation;

@@ -1,10 +1,8 @@
 // Replay buffer (ring, uniform sampling, checkpoints) and returns/GAE.
+#include <catch2/catch.hpp>
+#include <cstring>
 #include <rl/nn/replay_buffer.hpp>
 #include <rl/nn/returns.hpp>
-
-#include <catch2/catch.hpp>
-
-#include <cstring>
 #include <string>
 #include <vector>
 
@@ -15,7 +13,8 @@ namespace {
 std::string saved(const ReplayBuffer<double>& buffer) {
   std::string bytes;
   const rl_ostream_t out{&bytes, [](const rl_ostream_t* s, const void* p, uint64_t n) -> int64_t {
-                           static_cast<std::string*>(s->ctx)->append(static_cast<const char*>(p), n);
+                           static_cast<std::string*>(s->ctx)->append(static_cast<const char*>(p),
+                                                                     n);
                            return static_cast<int64_t>(n);
                          }};
   rl::sdk::ByteWriter w(&out);
@@ -42,8 +41,7 @@ void load(ReplayBuffer<double>& buffer, Reader& r) {
 
 // Transition k: s = (k, −k), a = 10k, r = 100k, s' = (k+1, −k−1), terminal when k % 4 == 3.
 void add(ReplayBuffer<double>& b, int k) {
-  const double s[] = {double(k), -double(k)}, a[] = {10.0 * k},
-               s2[] = {k + 1.0, -(k + 1.0)};
+  const double s[] = {double(k), -double(k)}, a[] = {10.0 * k}, s2[] = {k + 1.0, -(k + 1.0)};
   b.add(s, a, 100.0 * k, s2, k % 4 == 3);
 }
 

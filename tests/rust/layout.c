@@ -4,17 +4,16 @@
  * mirror; tests/rust/compare_layout.cmake requires the two to be identical,
  * and every type and constant of the header to be listed here. */
 #include <rl/plugin.h>
-
 #include <stdio.h>
 #include <string.h>
 
-#define SIZE(T) printf("size %s %zu %zu\n", #T, sizeof(T), (size_t)_Alignof(T))
-#define FIELD(T, f) printf("field %s.%s %zu %zu\n", #T, #f, offsetof(T, f), sizeof(((T *)0)->f))
+#define SIZE(T) printf("size %s %zu %zu\n", #T, sizeof(T), (size_t) _Alignof(T))
+#define FIELD(T, f) printf("field %s.%s %zu %zu\n", #T, #f, offsetof(T, f), sizeof(((T*)0)->f))
 #define INT(c) printf("const %s %lld\n", #c, (long long)(c))
 #define REAL(c) print_real(#c, c)
 #define STR(c) printf("const %s \"%s\"\n", #c, c)
 
-static void print_real(const char *name, double x) {
+static void print_real(const char* name, double x) {
   unsigned long long bits;
   memcpy(&bits, &x, sizeof bits);
   printf("const %s bits %016llx\n", name, bits);

@@ -6,5 +6,5 @@ static const rl_param_spec_t params[] = {
 };
 
 const rl_plugin_descriptor_t rl_c99_check_descriptor = {
-    RL_ABI_VERSION_INIT, "c99_check", "C99 check", "1.0.0", RL_PLUGIN_AGENT, "header check",
-    params, sizeof params / sizeof params[0]};
+    RL_ABI_VERSION_INIT, "c99_check",    "C99 check", "1.0.0",
+    RL_PLUGIN_AGENT,     "header check", params,      sizeof params / sizeof params[0]};

@@ -1,6 +1,5 @@
-#include <rl/sdk.hpp>
-
 #include <catch2/catch.hpp>
+#include <rl/sdk.hpp>
 
 using rl::sdk::Rng;
 using rl::sdk::Space;

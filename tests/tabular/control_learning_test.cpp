@@ -1,15 +1,13 @@
 // Monte Carlo, Sarsa, Q-learning and Expected Sarsa each learn an optimal
 // greedy policy on small MDPs, within a stated budget, for several seeds.
-#include "support.hpp"
+#include <catch2/catch.hpp>
+#include <deque>
 
 #include "expected_sarsa.hpp"
 #include "monte_carlo.hpp"
 #include "q_learning.hpp"
 #include "sarsa.hpp"
-
-#include <catch2/catch.hpp>
-
-#include <deque>
+#include "support.hpp"
 
 using namespace tabular_test;
 using rl::sdk::Space;
@@ -40,14 +38,15 @@ std::vector<double> distances(const TabularMdp& mdp, uint64_t goal) {
   return d;
 }
 
-std::unique_ptr<ControlAgent> make(const char* id, ParamSet params, uint64_t seed,
-                                   uint64_t states, uint64_t actions) {
+std::unique_ptr<ControlAgent> make(const char* id, ParamSet params, uint64_t seed, uint64_t states,
+                                   uint64_t actions) {
   FakeHost host;
   const auto p = params.sdk();
   const Space obs = Space::discrete(states), act = Space::discrete(actions);
   const std::string name = id;
   if (name == "sarsa") return std::make_unique<rl::td::Sarsa>(p, obs, act, host.sdk(), seed);
-  if (name == "q_learning") return std::make_unique<rl::td::QLearning>(p, obs, act, host.sdk(), seed);
+  if (name == "q_learning")
+    return std::make_unique<rl::td::QLearning>(p, obs, act, host.sdk(), seed);
   if (name == "expected_sarsa")
     return std::make_unique<rl::td::ExpectedSarsa>(p, obs, act, host.sdk(), seed);
   return std::make_unique<rl::mc::MonteCarlo>(p, obs, act, host.sdk(), seed);
@@ -100,8 +99,7 @@ TEST_CASE("tabular: control agents learn the shortest paths of a deterministic g
         for (uint64_t a = 0; a < 4; ++a) q_star[a] = -1.0 - d[mdp.at(s, a)[0].next_state];
         const auto best = best_actions(q_star, 1e-9);
         INFO("state " << s << ", greedy action " << greedy[s]);
-        CHECK(std::find(best.begin(), best.end(), static_cast<uint64_t>(greedy[s])) !=
-              best.end());
+        CHECK(std::find(best.begin(), best.end(), static_cast<uint64_t>(greedy[s])) != best.end());
       }
       const Episode e = run_episode(*agent, env, 7, false, 100);
       CHECK(e.terminated);

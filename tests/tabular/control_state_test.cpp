@@ -1,13 +1,12 @@
 // Control agents: determinism, checkpoints, metrics, evaluation without
 // learning, refusal of box spaces.
-#include "support.hpp"
+#include <catch2/catch.hpp>
 
 #include "expected_sarsa.hpp"
 #include "monte_carlo.hpp"
 #include "q_learning.hpp"
 #include "sarsa.hpp"
-
-#include <catch2/catch.hpp>
+#include "support.hpp"
 
 using namespace tabular_test;
 using rl::sdk::Space;
@@ -65,7 +64,9 @@ TEST_CASE("tabular: same seed, same learning, another seed, another run") {
   }
 }
 
-TEST_CASE("tabular: checkpoints: save, load, save gives the same bytes, and training continues identically") {
+TEST_CASE(
+    "tabular: checkpoints: save, load, save gives the same bytes, and training continues "
+    "identically") {
   for (const char* id : kIds) {
     INFO(id);
     auto a = agent(id, 1);
@@ -90,7 +91,8 @@ TEST_CASE("tabular: checkpoints: save, load, save gives the same bytes, and trai
   const std::string q_bytes = save_bytes(*q);
   auto s = agent("sarsa", 1);
   CHECK_THROWS_WITH(load_bytes(*s, q_bytes), Catch::Contains("saved by 'q_learning'"));
-  auto big = make("q_learning", params_for("q_learning"), 1, Space::discrete(6), Space::discrete(2));
+  auto big =
+      make("q_learning", params_for("q_learning"), 1, Space::discrete(6), Space::discrete(2));
   CHECK_THROWS_WITH(load_bytes(*big, q_bytes), Catch::Contains("5 states x 2 actions"));
   CHECK_THROWS(load_bytes(*q, q_bytes.substr(0, q_bytes.size() - 3)));
 }

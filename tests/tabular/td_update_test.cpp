@@ -1,13 +1,12 @@
 // One update at a time, computed by hand: eqs. 6.7, 6.8, 6.9 and the
 // Monte Carlo returns of S&B 5.4; terminal vs truncated bootstrapping.
-#include "support.hpp"
+#include <catch2/catch.hpp>
 
 #include "expected_sarsa.hpp"
 #include "monte_carlo.hpp"
 #include "q_learning.hpp"
 #include "sarsa.hpp"
-
-#include <catch2/catch.hpp>
+#include "support.hpp"
 
 using namespace tabular_test;
 using rl::sdk::Space;
@@ -17,8 +16,8 @@ namespace {
 template <class Agent>
 std::unique_ptr<Agent> make(ParamSet params, uint64_t seed = 1) {
   FakeHost host;
-  return std::make_unique<Agent>(params.sdk(), Space::discrete(2), Space::discrete(2),
-                                 host.sdk(), seed);
+  return std::make_unique<Agent>(params.sdk(), Space::discrete(2), Space::discrete(2), host.sdk(),
+                                 seed);
 }
 
 ParamSet td(const char* id) {
@@ -30,12 +29,12 @@ ParamSet td(const char* id) {
 }
 
 // act in `s` (greedy when explore = false), then report a transition.
-uint64_t step(rl::sdk::Agent& agent, double s, bool explore, double r, double next,
-              bool terminated, bool truncated) {
+uint64_t step(rl::sdk::Agent& agent, double s, bool explore, double r, double next, bool terminated,
+              bool truncated) {
   double a = -1;
   agent.act(std::span<const double>(&s, 1), explore, std::span<double>(&a, 1));
-  agent.observe({std::span<const double>(&a, 1), r, std::span<const double>(&next, 1),
-                 terminated, truncated});
+  agent.observe({std::span<const double>(&a, 1), r, std::span<const double>(&next, 1), terminated,
+                 truncated});
   return static_cast<uint64_t>(a);
 }
 
@@ -59,7 +58,8 @@ TEST_CASE("tabular: Q-learning update, eq. 6.8: bootstraps from max_a Q(S', a)")
   agent->end_episode(RL_EPISODE_TIME_LIMIT);
 }
 
-TEST_CASE("tabular: Expected Sarsa update, eq. 6.9: bootstraps from the epsilon-greedy expectation") {
+TEST_CASE(
+    "tabular: Expected Sarsa update, eq. 6.9: bootstraps from the epsilon-greedy expectation") {
   auto agent = make<rl::td::ExpectedSarsa>(td("expected_sarsa"));
   prepare(*agent);
   agent->begin_episode(true);
@@ -82,8 +82,8 @@ TEST_CASE("tabular: Sarsa update, eq. 6.7: bootstraps from Q(S', A') and then ta
     agent->act(std::span<const double>(&s_next, 1), true, std::span<double>(&a_next, 1));
     const double q_next = a_next == 0 ? 1.0 : 2.0;
     CHECK(agent->q()(0, 0) == Approx(2.0 + 0.5 * (1.0 + 0.9 * q_next - 2.0)));
-    agent->observe({std::span<const double>(&a_next, 1), 0.0,
-                    std::span<const double>(&s_next, 1), true, false});
+    agent->observe({std::span<const double>(&a_next, 1), 0.0, std::span<const double>(&s_next, 1),
+                    true, false});
     agent->end_episode(RL_EPISODE_TERMINATED);
   }
 }
@@ -97,8 +97,8 @@ TEST_CASE("tabular: TD updates: terminal transitions do not bootstrap, truncated
     step(*terminal, 0, false, 1.0, 1, true, false);
     step(*truncated, 0, false, 1.0, 1, false, true);
     step(*plain, 0, false, 1.0, 1, false, false);
-    CHECK(terminal->q()(0, 0) == Approx(1.5));          // 2 + 0.5 (1 − 2)
-    CHECK(truncated->q()(0, 0) == Approx(2.4));         // 2 + 0.5 (1 + 0.9·2 − 2)
+    CHECK(terminal->q()(0, 0) == Approx(1.5));   // 2 + 0.5 (1 − 2)
+    CHECK(truncated->q()(0, 0) == Approx(2.4));  // 2 + 0.5 (1 + 0.9·2 − 2)
     CHECK(truncated->q()(0, 0) == plain->q()(0, 0));
     terminal->end_episode(RL_EPISODE_TERMINATED);
     truncated->end_episode(RL_EPISODE_TRUNCATED);

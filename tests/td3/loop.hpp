@@ -2,9 +2,8 @@
 // environment and an agent class directly (no plugin loading).
 #pragma once
 
-#include <rl/sdk.hpp>
-
 #include <cstdint>
+#include <rl/sdk.hpp>
 #include <vector>
 
 namespace rl::test {

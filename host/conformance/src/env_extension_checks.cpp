@@ -220,7 +220,8 @@ class EnvExtensionCheck : EnvContext {
     std::string text;
     rl::sdk::StringSink out(text);
     rl_error_t err{};
-    const rl_status_t st = ext->render ? ext->render(env.get(), out.stream(), &err) : RL_STATUS_INTERNAL;
+    const rl_status_t st =
+        ext->render ? ext->render(env.get(), out.stream(), &err) : RL_STATUS_INTERNAL;
     report_.expect(st == RL_STATUS_OK, scope_, "env.render_ansi",
                    st == RL_STATUS_OK
                        ? "rendered " + std::to_string(text.size()) + " bytes after 3 steps"

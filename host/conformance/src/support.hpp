@@ -9,10 +9,9 @@
 #include <rl/host/check.hpp>
 #include <rl/host/params.hpp>
 #include <rl/sdk/random.hpp>
+#include <rl/sdk/streams.hpp>
 #include <string>
 #include <vector>
-
-#include <rl/sdk/streams.hpp>
 
 namespace rl::host::check {
 

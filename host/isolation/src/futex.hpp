@@ -1,13 +1,14 @@
 // futex.hpp — waiting on a 32-bit word in shared memory (process-shared futex).
 #pragma once
 
+#include <linux/futex.h>
+#include <sys/syscall.h>
+#include <unistd.h>
+
 #include <atomic>
 #include <cerrno>
 #include <cstdint>
 #include <ctime>
-#include <linux/futex.h>
-#include <sys/syscall.h>
-#include <unistd.h>
 
 namespace rl::isolation {
 

@@ -4,12 +4,12 @@
 // throw DecodeError and never trust a length.
 #pragma once
 
-#include <rl/isolation/isolated_agent.hpp>
 #include <rl/plugin.h>
 
 #include <atomic>
 #include <cstdint>
 #include <cstring>
+#include <rl/isolation/isolated_agent.hpp>
 #include <span>
 #include <stdexcept>
 #include <string>
@@ -21,9 +21,9 @@ struct DecodeError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-constexpr uint32_t kMaxFrame = 80u << 20;    // one control message (a checkpoint fits)
-constexpr uint32_t kMaxString = 64u << 10;   // one string inside it
-constexpr uint32_t kMaxCount = 1u << 20;     // elements of a list
+constexpr uint32_t kMaxFrame = 80u << 20;   // one control message (a checkpoint fits)
+constexpr uint32_t kMaxString = 64u << 10;  // one string inside it
+constexpr uint32_t kMaxCount = 1u << 20;    // elements of a list
 
 class Encoder {
  public:
@@ -66,7 +66,9 @@ class Decoder {
   double f64() { return pod<double>(); }
   uint32_t count(uint32_t max = kMaxCount) {
     const uint32_t n = u32();
-    if (n > max) throw DecodeError("list of " + std::to_string(n) + " elements exceeds " + std::to_string(max));
+    if (n > max)
+      throw DecodeError("list of " + std::to_string(n) + " elements exceeds " +
+                        std::to_string(max));
     return n;
   }
   std::string str() {
@@ -107,8 +109,8 @@ enum class Msg : uint32_t {
   // worker → host (before the plugin is loaded: trusted)
   protections = 10,
   // worker → host (after loading: untrusted)
-  loaded = 11,   // inspect: the descriptors; agent: load result
-  created = 12,  // create_agent's status and message
+  loaded = 11,     // inspect: the descriptors; agent: load result
+  created = 12,    // create_agent's status and message
   ext_reply = 13,  // the answer to an extension call
   // host → worker, announced by Op::control in the call block
   ext_request = 30,
@@ -236,7 +238,7 @@ std::vector<uint8_t> encode_created(const Created& c);
 Created decode_created(const uint8_t* data, size_t size);
 
 struct ExitReport {
-  bool exited = false;   // exited normally (code) or by a signal
+  bool exited = false;  // exited normally (code) or by a signal
   int32_t code = -1;
   int32_t signal = 0;
   double cpu_seconds = 0;
@@ -262,7 +264,7 @@ enum class Op : uint32_t { none = 0, begin_episode, act, observe, end_episode, d
 // The reply part of the call block.
 struct ReplyBytes {
   uint32_t status;
-  uint32_t call;     // echo of `request`
+  uint32_t call;  // echo of `request`
   char message[RL_ERROR_MESSAGE_CAPACITY];
 };
 
@@ -270,15 +272,15 @@ struct ReplyBytes {
 // action arrays follow it. The worker may scribble anywhere in it, so the
 // host copies every field out before looking at it.
 struct alignas(64) CallBlock {
-  std::atomic<uint32_t> request;        // host: number of the posted call
+  std::atomic<uint32_t> request;  // host: number of the posted call
   std::atomic<uint32_t> worker_sleeping;
   uint8_t pad0[56];
-  std::atomic<uint32_t> response;       // worker: number of the completed call
+  std::atomic<uint32_t> response;  // worker: number of the completed call
   std::atomic<uint32_t> host_sleeping;
   uint8_t pad1[56];
   // request
   uint32_t op;
-  uint32_t flag;     // training / explore / end reason
+  uint32_t flag;  // training / explore / end reason
   double reward;
   uint32_t terminated, truncated;
   ReplyBytes reply;
@@ -311,7 +313,8 @@ std::string check_action(const double* action, const rl_space_t& space);
 // Validates a tabular value function (decoded from an ext_reply): every value
 // finite, every greedy action inside the discrete action space. Returns an
 // empty string when it is fine, else what is wrong.
-std::string check_tabular_values(const std::vector<double>& values, const std::vector<int64_t>& greedy,
+std::string check_tabular_values(const std::vector<double>& values,
+                                 const std::vector<int64_t>& greedy,
                                  const rl_space_t& action_space);
 
 }  // namespace rl::isolation::wire

@@ -1,8 +1,5 @@
 #include "sandbox.hpp"
 
-#include <cerrno>
-#include <csignal>
-#include <cstring>
 #include <fcntl.h>
 #include <grp.h>
 #include <linux/capability.h>
@@ -15,6 +12,10 @@
 #include <sys/socket.h>
 #include <sys/syscall.h>
 #include <unistd.h>
+
+#include <cerrno>
+#include <csignal>
+#include <cstring>
 
 namespace rl::isolation::sandbox {
 
@@ -62,9 +63,14 @@ bool unshare_namespaces(Report& r) {
   r.fail("user namespace", errno);
   // Without a user namespace, try each one alone (needs privileges).
   bool pid = false;
-  const struct { int flag; const char* name; } each[] = {
-      {CLONE_NEWPID, "pid"}, {CLONE_NEWNET, "network"}, {CLONE_NEWNS, "mount"},
-      {CLONE_NEWIPC, "ipc"}, {CLONE_NEWUTS, "uts"}};
+  const struct {
+    int flag;
+    const char* name;
+  } each[] = {{CLONE_NEWPID, "pid"},
+              {CLONE_NEWNET, "network"},
+              {CLONE_NEWNS, "mount"},
+              {CLONE_NEWIPC, "ipc"},
+              {CLONE_NEWUTS, "uts"}};
   for (const auto& e : each) {
     if (::unshare(e.flag) == 0) {
       r.ok(std::string("namespace: ") + e.name);
@@ -98,16 +104,21 @@ void private_filesystem(uint64_t file_bytes, Report& r) {
       r.fail(std::string("private ") + dir, errno);
   }
   if (!scratch.empty())
-    r.ok("private scratch (tmpfs of " + std::to_string(size >> 20) + " MiB each, gone with the worker): " + scratch);
+    r.ok("private scratch (tmpfs of " + std::to_string(size >> 20) +
+         " MiB each, gone with the worker): " + scratch);
 }
 
 void drop_privileges(Report& r) {
-  if (::prctl(PR_SET_NO_NEW_PRIVS, 1, 0, 0, 0) == 0) r.ok("no_new_privs");
-  else r.fail("no_new_privs", errno);
+  if (::prctl(PR_SET_NO_NEW_PRIVS, 1, 0, 0, 0) == 0)
+    r.ok("no_new_privs");
+  else
+    r.fail("no_new_privs", errno);
   __user_cap_header_struct header{_LINUX_CAPABILITY_VERSION_3, 0};
   __user_cap_data_struct data[2] = {};
-  if (::syscall(SYS_capset, &header, data) == 0) r.ok("capabilities: none");
-  else r.fail("capset", errno);
+  if (::syscall(SYS_capset, &header, data) == 0)
+    r.ok("capabilities: none");
+  else
+    r.fail("capset", errno);
   ::prctl(PR_SET_DUMPABLE, 0, 0, 0, 0);
 }
 
@@ -164,31 +175,33 @@ void install_seccomp(Report& r, int init_pid) {
     if (nr >= 0 && rc == 0) rc = seccomp_rule_add(ctx, SCMP_ACT_TRAP, nr, 0);
   };
   // No programs, no debugging, no other processes' memory.
-  for (int nr : {SCMP_SYS(execve), SCMP_SYS(execveat), SCMP_SYS(ptrace), SCMP_SYS(process_vm_readv),
-                 SCMP_SYS(process_vm_writev), SCMP_SYS(kcmp), SCMP_SYS(pidfd_getfd),
-                 // no new namespaces, mounts or roots
-                 SCMP_SYS(unshare), SCMP_SYS(setns), SCMP_SYS(mount), SCMP_SYS(umount2),
-                 SCMP_SYS(pivot_root), SCMP_SYS(chroot), SCMP_SYS(fsopen), SCMP_SYS(fsmount),
-                 SCMP_SYS(open_tree), SCMP_SYS(move_mount),
-                 // no kernel keyrings, BPF, perf, modules, reboot, swaps, clocks
-                 SCMP_SYS(keyctl), SCMP_SYS(add_key), SCMP_SYS(request_key), SCMP_SYS(bpf),
-                 SCMP_SYS(perf_event_open), SCMP_SYS(userfaultfd), SCMP_SYS(kexec_load),
-                 SCMP_SYS(init_module), SCMP_SYS(finit_module), SCMP_SYS(delete_module),
-                 SCMP_SYS(reboot), SCMP_SYS(swapon), SCMP_SYS(swapoff), SCMP_SYS(acct),
-                 SCMP_SYS(settimeofday), SCMP_SYS(clock_settime), SCMP_SYS(adjtimex),
-                 SCMP_SYS(iopl), SCMP_SYS(ioperm), SCMP_SYS(quotactl),
-                 SCMP_SYS(open_by_handle_at), SCMP_SYS(name_to_handle_at),
-                 // io_uring would run calls the filter never sees
-                 SCMP_SYS(io_uring_setup), SCMP_SYS(io_uring_enter), SCMP_SYS(io_uring_register)})
+  for (int nr :
+       {SCMP_SYS(execve), SCMP_SYS(execveat), SCMP_SYS(ptrace), SCMP_SYS(process_vm_readv),
+        SCMP_SYS(process_vm_writev), SCMP_SYS(kcmp), SCMP_SYS(pidfd_getfd),
+        // no new namespaces, mounts or roots
+        SCMP_SYS(unshare), SCMP_SYS(setns), SCMP_SYS(mount), SCMP_SYS(umount2),
+        SCMP_SYS(pivot_root), SCMP_SYS(chroot), SCMP_SYS(fsopen), SCMP_SYS(fsmount),
+        SCMP_SYS(open_tree), SCMP_SYS(move_mount),
+        // no kernel keyrings, BPF, perf, modules, reboot, swaps, clocks
+        SCMP_SYS(keyctl), SCMP_SYS(add_key), SCMP_SYS(request_key), SCMP_SYS(bpf),
+        SCMP_SYS(perf_event_open), SCMP_SYS(userfaultfd), SCMP_SYS(kexec_load),
+        SCMP_SYS(init_module), SCMP_SYS(finit_module), SCMP_SYS(delete_module), SCMP_SYS(reboot),
+        SCMP_SYS(swapon), SCMP_SYS(swapoff), SCMP_SYS(acct), SCMP_SYS(settimeofday),
+        SCMP_SYS(clock_settime), SCMP_SYS(adjtimex), SCMP_SYS(iopl), SCMP_SYS(ioperm),
+        SCMP_SYS(quotactl), SCMP_SYS(open_by_handle_at), SCMP_SYS(name_to_handle_at),
+        // io_uring would run calls the filter never sees
+        SCMP_SYS(io_uring_setup), SCMP_SYS(io_uring_enter), SCMP_SYS(io_uring_register)})
     trap(nr);
   // Sockets: only AF_UNIX (no network families).
-  if (rc == 0) rc = seccomp_rule_add(ctx, SCMP_ACT_TRAP, SCMP_SYS(socket), 1, SCMP_A0(SCMP_CMP_NE, AF_UNIX));
+  if (rc == 0)
+    rc = seccomp_rule_add(ctx, SCMP_ACT_TRAP, SCMP_SYS(socket), 1, SCMP_A0(SCMP_CMP_NE, AF_UNIX));
   // clone with namespace flags; clone3 cannot be inspected, so it reports
   // ENOSYS and the C library falls back to clone.
   for (unsigned long flag : {CLONE_NEWUSER, CLONE_NEWPID, CLONE_NEWNET, CLONE_NEWNS, CLONE_NEWIPC,
                              CLONE_NEWUTS, CLONE_NEWCGROUP})
     if (rc == 0)
-      rc = seccomp_rule_add(ctx, SCMP_ACT_TRAP, SCMP_SYS(clone), 1, SCMP_A0(SCMP_CMP_MASKED_EQ, flag, flag));
+      rc = seccomp_rule_add(ctx, SCMP_ACT_TRAP, SCMP_SYS(clone), 1,
+                            SCMP_A0(SCMP_CMP_MASKED_EQ, flag, flag));
   if (rc == 0) rc = seccomp_rule_add(ctx, SCMP_ACT_ERRNO(ENOSYS), SCMP_SYS(clone3), 0);
   // The trap handler stays ours: SIGSYS cannot be re-handled.
   if (rc == 0)
@@ -197,8 +210,9 @@ void install_seccomp(Report& r, int init_pid) {
   if (rc == 0) rc = seccomp_load(ctx);
   seccomp_release(ctx);
   if (rc != 0) return r.fail("seccomp filter", -rc);
-  r.ok("seccomp filter: traps exec, ptrace, network sockets, namespaces, mounts, keyrings, bpf, "
-       "perf, modules, io_uring");
+  r.ok(
+      "seccomp filter: traps exec, ptrace, network sockets, namespaces, mounts, keyrings, bpf, "
+      "perf, modules, io_uring");
 }
 
 }  // namespace rl::isolation::sandbox

@@ -4,7 +4,6 @@
 #pragma once
 
 #include <rl/isolation/limits.hpp>
-
 #include <string>
 #include <vector>
 

@@ -150,7 +150,7 @@ typedef struct rl_error {
 /* A borrowed UTF-8 string slice; not necessarily NUL-terminated. `ptr` may be
  * NULL when `len` is 0. */
 typedef struct rl_string {
-  const char *ptr;
+  const char* ptr;
   size_t len;
 } rl_string_t;
 
@@ -158,16 +158,16 @@ typedef struct rl_string {
  * it is passed to. `write` returns the number of bytes written, which may be
  * fewer than `size` (write the rest in another call), or -1 on error. */
 typedef struct rl_ostream {
-  void *ctx;
-  int64_t (*write)(const struct rl_ostream *stream, const void *buffer, uint64_t size);
+  void* ctx;
+  int64_t (*write)(const struct rl_ostream* stream, const void* buffer, uint64_t size);
 } rl_ostream_t;
 
 /* Host-owned input stream, valid for the call it is passed to. `read`
  * returns the number of bytes read, which may be fewer than `size` (read the
  * rest in another call), 0 at the end of the stream, or -1 on error. */
 typedef struct rl_istream {
-  void *ctx;
-  int64_t (*read)(const struct rl_istream *stream, void *buffer, uint64_t size);
+  void* ctx;
+  int64_t (*read)(const struct rl_istream* stream, void* buffer, uint64_t size);
 } rl_istream_t;
 
 /* ----------------------------------------------------------------- spaces */
@@ -191,19 +191,19 @@ typedef enum rl_space_kind {
  * space they are NULL, `rank` is 0, `shape` is all zero and `size` is 1.
  * Members that do not apply are written as zero and ignored when read. */
 typedef struct rl_space {
-  uint32_t kind;                       /* rl_space_kind_t */
-  uint32_t rank;                       /* box: number of dimensions, ≥ 1 */
-  uint64_t n;                          /* discrete: number of values, ≥ 1 */
-  uint64_t shape[RL_SPACE_MAX_RANK];   /* box: extent of each dimension */
-  uint64_t size;                       /* elements of a flat value */
-  const double *low;                   /* box: lower bounds (size elements) */
-  const double *high;                  /* box: upper bounds (size elements) */
+  uint32_t kind;                     /* rl_space_kind_t */
+  uint32_t rank;                     /* box: number of dimensions, ≥ 1 */
+  uint64_t n;                        /* discrete: number of values, ≥ 1 */
+  uint64_t shape[RL_SPACE_MAX_RANK]; /* box: extent of each dimension */
+  uint64_t size;                     /* elements of a flat value */
+  const double* low;                 /* box: lower bounds (size elements) */
+  const double* high;                /* box: upper bounds (size elements) */
 } rl_space_t;
 
 /* Whether the flat value `v` (`space->size` elements) lies in `space`: a
  * discrete value is an integer in 0 .. n-1, a box value finite and within
  * [low, high] in every element. The one definition of "inside the space". */
-static inline int rl_space_contains(const rl_space_t *space, const double *v) {
+static inline int rl_space_contains(const rl_space_t* space, const double* v) {
   uint64_t i;
   if (space->kind == RL_SPACE_DISCRETE)
     return v[0] >= 0.0 && v[0] < (double)space->n && v[0] == (double)(uint64_t)v[0];
@@ -218,35 +218,35 @@ static inline int rl_space_contains(const rl_space_t *space, const double *v) {
 typedef enum rl_param_type {
   RL_PARAM_BOOL = 0,
   RL_PARAM_INT = 1,
-  RL_PARAM_REAL = 2,        /* an integer literal is accepted and converted */
+  RL_PARAM_REAL = 2, /* an integer literal is accepted and converted */
   RL_PARAM_STRING = 3,
-  RL_PARAM_INT_LIST = 4,    /* [1, 2, 3] */
-  RL_PARAM_REAL_LIST = 5,   /* [0.5, 1] or a matrix [[x, y], [x, y]] */
-  RL_PARAM_STRING_LIST = 6  /* ["S..", ".XG"] */
+  RL_PARAM_INT_LIST = 4,   /* [1, 2, 3] */
+  RL_PARAM_REAL_LIST = 5,  /* [0.5, 1] or a matrix [[x, y], [x, y]] */
+  RL_PARAM_STRING_LIST = 6 /* ["S..", ".XG"] */
 } rl_param_type_t;
 
 /* Bits of rl_param_spec_t.flags. */
-#define RL_PARAM_HAS_MIN 1u /* values (or list elements) must be >= min */
-#define RL_PARAM_HAS_MAX 2u /* values (or list elements) must be <= max */
+#define RL_PARAM_HAS_MIN 1u  /* values (or list elements) must be >= min */
+#define RL_PARAM_HAS_MAX 2u  /* values (or list elements) must be <= max */
 #define RL_PARAM_REQUIRED 4u /* the scenario must set it (default_value NULL) */
 
 /* One parameter of a plugin, as the host validates and documents it. */
 typedef struct rl_param_spec {
-  const char *name;          /* lower_snake_case key in the scenario file */
-  uint32_t type;             /* rl_param_type_t */
-  uint32_t flags;            /* RL_PARAM_HAS_MIN | RL_PARAM_HAS_MAX |
-                                RL_PARAM_REQUIRED */
-  double min;                /* inclusive lower bound, when flagged */
-  double max;                /* inclusive upper bound, when flagged */
-  const char *default_value; /* a TOML value literal ("0.1", "[64, 64]",
-                                "\"linear\"") that lies within the bounds and
-                                choices, or NULL: then the parameter is
-                                absent unless the scenario sets it (and the
-                                scenario must set it if RL_PARAM_REQUIRED) */
-  const char *const *choices;/* string parameters: NULL-terminated, non-empty
-                                list of the allowed values; NULL for any
-                                string (and for every other type) */
-  const char *doc;           /* one sentence for `rlhost describe` */
+  const char* name;           /* lower_snake_case key in the scenario file */
+  uint32_t type;              /* rl_param_type_t */
+  uint32_t flags;             /* RL_PARAM_HAS_MIN | RL_PARAM_HAS_MAX |
+                                 RL_PARAM_REQUIRED */
+  double min;                 /* inclusive lower bound, when flagged */
+  double max;                 /* inclusive upper bound, when flagged */
+  const char* default_value;  /* a TOML value literal ("0.1", "[64, 64]",
+                                 "\"linear\"") that lies within the bounds and
+                                 choices, or NULL: then the parameter is
+                                 absent unless the scenario sets it (and the
+                                 scenario must set it if RL_PARAM_REQUIRED) */
+  const char* const* choices; /* string parameters: NULL-terminated, non-empty
+                                 list of the allowed values; NULL for any
+                                 string (and for every other type) */
+  const char* doc;            /* one sentence for `rlhost describe` */
 } rl_param_spec_t;
 /* A schema's names are unique lower_snake_case identifiers, min <= max when
  * both are flagged, and REQUIRED parameters have no default. */
@@ -257,45 +257,42 @@ typedef struct rl_param_spec {
  * `count` is 0. Everything it points to (the name, strings, lists) is borrowed
  * for the create call only: copy what you keep. */
 typedef struct rl_param_value {
-  const char *name; /* NUL-terminated key */
-  uint32_t type;    /* rl_param_type_t */
-  int64_t integer;  /* BOOL (0 or 1) and INT */
-  double real;      /* REAL */
-  rl_string_t string;       /* STRING */
-  const int64_t *ints;      /* INT_LIST: count elements */
-  const double *reals;      /* REAL_LIST: count elements, row-major */
-  const rl_string_t *strings; /* STRING_LIST: count elements */
-  size_t count;             /* number of list elements */
-  size_t columns;           /* REAL_LIST given as a matrix: row length;
-                               0 for a flat list */
+  const char* name;           /* NUL-terminated key */
+  uint32_t type;              /* rl_param_type_t */
+  int64_t integer;            /* BOOL (0 or 1) and INT */
+  double real;                /* REAL */
+  rl_string_t string;         /* STRING */
+  const int64_t* ints;        /* INT_LIST: count elements */
+  const double* reals;        /* REAL_LIST: count elements, row-major */
+  const rl_string_t* strings; /* STRING_LIST: count elements */
+  size_t count;               /* number of list elements */
+  size_t columns;             /* REAL_LIST given as a matrix: row length;
+                                 0 for a flat list */
 } rl_param_value_t;
 
 /* The parameters of one instance: every parameter of the schema that has a
  * default or that the scenario set, already validated against the schema.
  * Never NULL in create_*; `items` may be NULL when `count` is 0. */
 typedef struct rl_params {
-  const rl_param_value_t *items;
+  const rl_param_value_t* items;
   size_t count;
 } rl_params_t;
 
 /* ------------------------------------------------------------ descriptors */
 
-typedef enum rl_plugin_kind {
-  RL_PLUGIN_ENVIRONMENT = 0,
-  RL_PLUGIN_AGENT = 1
-} rl_plugin_kind_t;
+typedef enum rl_plugin_kind { RL_PLUGIN_ENVIRONMENT = 0, RL_PLUGIN_AGENT = 1 } rl_plugin_kind_t;
 
 /* Constant data describing one plugin; valid, and unchanged, as long as the
  * library is loaded. */
 typedef struct rl_plugin_descriptor {
-  rl_version_t abi_version;     /* RL_ABI_VERSION_INIT when built */
-  const char *id;               /* unique, lower_snake_case: "q_learning" */
-  const char *name;             /* human-readable: "Q-learning" */
-  const char *version;          /* the plugin's own version: "1.2.0" */
-  uint32_t kind;                /* rl_plugin_kind_t */
-  const char *description;      /* one line */
-  const rl_param_spec_t *params;/* parameter schema, param_count entries;
-                                   may be NULL when param_count is 0 */
+  rl_version_t abi_version;      /* RL_ABI_VERSION_INIT when built */
+  const char* id;                /* unique, lower_snake_case: "q_learning" */
+  const char* name;              /* human-readable: "Q-learning" */
+  const char* version;           /* the plugin's own version: "1.2.0" */
+  uint32_t kind;                 /* rl_plugin_kind_t */
+  const char* description;       /* one line */
+  const rl_param_spec_t* params; /* parameter schema, param_count entries;
+                                    may be NULL when param_count is 0 */
   size_t param_count;
 } rl_plugin_descriptor_t;
 
@@ -304,7 +301,7 @@ typedef struct rl_plugin_descriptor {
 /* A named number reported by an instance. `name` is owned by the instance
  * and valid until it is destroyed; `value` is finite. */
 typedef struct rl_metric {
-  const char *name;
+  const char* name;
   double value;
 } rl_metric_t;
 
@@ -322,15 +319,15 @@ typedef enum rl_log_level {
  * returns. */
 typedef struct rl_host {
   rl_version_t abi_version;
-  const char *name;    /* "rlhost" */
-  const char *version; /* the host's version */
-  void *host_data;     /* the host's own; a plugin does not touch it */
+  const char* name;    /* "rlhost" */
+  const char* version; /* the host's version */
+  void* host_data;     /* the host's own; a plugin does not touch it */
   /* [within a call from the host] Returns the host extension with this id,
    * valid as long as the rl_host_t, or NULL. */
-  const void *(*get_extension)(const struct rl_host *host, const char *id);
+  const void* (*get_extension)(const struct rl_host* host, const char* id);
   /* [within a call from the host] Writes a message (NUL-terminated UTF-8) to
    * the host's log; `level` is an rl_log_level_t. */
-  void (*log)(const struct rl_host *host, uint32_t level, const char *message);
+  void (*log)(const struct rl_host* host, uint32_t level, const char* message);
 } rl_host_t;
 
 /* ------------------------------------------------------------ environment */
@@ -345,43 +342,43 @@ typedef struct rl_step_result {
 } rl_step_result_t;
 
 typedef struct rl_env {
-  const rl_plugin_descriptor_t *descriptor;
-  void *data; /* the plugin's own */
+  const rl_plugin_descriptor_t* descriptor;
+  void* data; /* the plugin's own */
 
   /* [any time] Frees the instance. Never fails. */
-  void (*destroy)(const struct rl_env *env);
+  void (*destroy)(const struct rl_env* env);
 
   /* [any time] Writes the observation / action space into `out`. Constant
    * for the life of the instance. */
-  rl_status_t (*observation_space)(const struct rl_env *env, rl_space_t *out, rl_error_t *err);
-  rl_status_t (*action_space)(const struct rl_env *env, rl_space_t *out, rl_error_t *err);
+  rl_status_t (*observation_space)(const struct rl_env* env, rl_space_t* out, rl_error_t* err);
+  rl_status_t (*action_space)(const struct rl_env* env, rl_space_t* out, rl_error_t* err);
 
   /* [any time] Starts an episode. Re-seeds the environment's generator from `seed`
    * (same seed, same episode, whatever episodes came before: the host
    * relies on it to checkpoint runs between episodes) and writes the first
    * observation into `observation` (`length` must equal the observation
    * space's size). */
-  rl_status_t (*reset)(const struct rl_env *env, uint64_t seed, double *observation,
-                       size_t length, rl_error_t *err);
+  rl_status_t (*reset)(const struct rl_env* env, uint64_t seed, double* observation, size_t length,
+                       rl_error_t* err);
 
   /* [after reset, until a step ends the episode] Applies `action`
    * (action-space size elements), writes the next observation and the
    * result. An action outside the action space returns
    * RL_STATUS_INVALID_ARGUMENT. */
-  rl_status_t (*step)(const struct rl_env *env, const double *action, size_t action_length,
-                      double *observation, size_t observation_length,
-                      rl_step_result_t *result, rl_error_t *err);
+  rl_status_t (*step)(const struct rl_env* env, const double* action, size_t action_length,
+                      double* observation, size_t observation_length, rl_step_result_t* result,
+                      rl_error_t* err);
 
   /* [any time after the first reset] Writes the metrics of the current (or
    * just ended) episode, such as "success" (1 or 0), by the buffer protocol
    * above. The names and their order are the same after every call on one
    * instance. */
-  rl_status_t (*episode_metrics)(const struct rl_env *env, rl_metric_t *out, size_t capacity,
-                                 size_t *count, rl_error_t *err);
+  rl_status_t (*episode_metrics)(const struct rl_env* env, rl_metric_t* out, size_t capacity,
+                                 size_t* count, rl_error_t* err);
 
   /* [any time] Returns the extension with this id, owned by the instance and
    * valid until it is destroyed, or NULL if the instance has none. */
-  const void *(*get_extension)(const struct rl_env *env, const char *id);
+  const void* (*get_extension)(const struct rl_env* env, const char* id);
 } rl_env_t;
 
 /* ------------------------------------------------------------------ agent */
@@ -397,10 +394,10 @@ typedef enum rl_episode_end {
 /* One transition, reported to the agent after the `act` that chose it;
  * `action` holds exactly what that `act` wrote. */
 typedef struct rl_transition {
-  const double *action;      /* the action taken (action-space size) */
+  const double* action; /* the action taken (action-space size) */
   size_t action_length;
   double reward;
-  const double *next_observation; /* observation-space size */
+  const double* next_observation; /* observation-space size */
   size_t observation_length;
   uint8_t terminated; /* next_observation is terminal: do not bootstrap */
   uint8_t truncated;  /* cut short by the env or the host: bootstrap */
@@ -408,34 +405,34 @@ typedef struct rl_transition {
 } rl_transition_t;
 
 typedef struct rl_agent {
-  const rl_plugin_descriptor_t *descriptor;
-  void *data; /* the plugin's own */
+  const rl_plugin_descriptor_t* descriptor;
+  void* data; /* the plugin's own */
 
   /* [any time] Frees the instance. Never fails. */
-  void (*destroy)(const struct rl_agent *agent);
+  void (*destroy)(const struct rl_agent* agent);
 
   /* [between episodes] Starts an episode. `training` is 1 when the host will call `observe`
    * and the agent may learn, 0 for evaluation. */
-  rl_status_t (*begin_episode)(const struct rl_agent *agent, uint8_t training, rl_error_t *err);
+  rl_status_t (*begin_episode)(const struct rl_agent* agent, uint8_t training, rl_error_t* err);
 
   /* [in an episode] Chooses an action for `observation` and writes it into `action`
    * (action-space size elements). `explore` is 0 in evaluation: the agent
    * should then act greedily / deterministically. */
-  rl_status_t (*act)(const struct rl_agent *agent, const double *observation,
-                     size_t observation_length, uint8_t explore, double *action,
-                     size_t action_length, rl_error_t *err);
+  rl_status_t (*act)(const struct rl_agent* agent, const double* observation,
+                     size_t observation_length, uint8_t explore, double* action,
+                     size_t action_length, rl_error_t* err);
 
   /* [in a training episode, after act] Reports the outcome of the last
    * action. The host calls it once after every act of a training episode. */
-  rl_status_t (*observe)(const struct rl_agent *agent, const rl_transition_t *transition,
-                         rl_error_t *err);
+  rl_status_t (*observe)(const struct rl_agent* agent, const rl_transition_t* transition,
+                         rl_error_t* err);
 
   /* [in an episode] Ends the episode and says why (an rl_episode_end_t). */
-  rl_status_t (*end_episode)(const struct rl_agent *agent, uint32_t reason, rl_error_t *err);
+  rl_status_t (*end_episode)(const struct rl_agent* agent, uint32_t reason, rl_error_t* err);
 
   /* [any time] Returns the extension with this id, owned by the instance and
    * valid until it is destroyed, or NULL if the instance has none. */
-  const void *(*get_extension)(const struct rl_agent *agent, const char *id);
+  const void* (*get_extension)(const struct rl_agent* agent, const char* id);
 } rl_agent_t;
 
 /* ---------------------------------------------------------------- factory */
@@ -445,25 +442,25 @@ typedef struct rl_agent {
 /* [any thread, any time] for every function of the factory. */
 typedef struct rl_plugin_factory {
   /* Number of plugins in this library. */
-  uint32_t (*count)(const struct rl_plugin_factory *factory);
+  uint32_t (*count)(const struct rl_plugin_factory* factory);
 
   /* Descriptor by index (0 ≤ index < count), or NULL. */
-  const rl_plugin_descriptor_t *(*descriptor)(const struct rl_plugin_factory *factory,
+  const rl_plugin_descriptor_t* (*descriptor)(const struct rl_plugin_factory* factory,
                                               uint32_t index);
 
   /* Creates the environment with this id. On success writes a new instance
    * to `*out`, owned by the caller, who frees it with `(*out)->destroy`.
    * Parameters the plugin refuses return RL_STATUS_INVALID_ARGUMENT. */
-  rl_status_t (*create_env)(const struct rl_plugin_factory *factory, const char *id,
-                            const rl_params_t *params, const rl_host_t *host, rl_env_t **out,
-                            rl_error_t *err);
+  rl_status_t (*create_env)(const struct rl_plugin_factory* factory, const char* id,
+                            const rl_params_t* params, const rl_host_t* host, rl_env_t** out,
+                            rl_error_t* err);
 
   /* Creates the agent with this id for the given spaces (borrowed for the
    * call). `seed` seeds every random draw the agent makes. */
-  rl_status_t (*create_agent)(const struct rl_plugin_factory *factory, const char *id,
-                              const rl_params_t *params, const rl_space_t *observation_space,
-                              const rl_space_t *action_space, const rl_host_t *host,
-                              uint64_t seed, rl_agent_t **out, rl_error_t *err);
+  rl_status_t (*create_agent)(const struct rl_plugin_factory* factory, const char* id,
+                              const rl_params_t* params, const rl_space_t* observation_space,
+                              const rl_space_t* action_space, const rl_host_t* host, uint64_t seed,
+                              rl_agent_t** out, rl_error_t* err);
 } rl_plugin_factory_t;
 
 /* ------------------------------------------------------------------ entry */
@@ -477,7 +474,7 @@ typedef struct rl_plugin_entry {
   /* [any thread, any time] Returns the factory with this id
    * (RL_PLUGIN_FACTORY_ID), valid as long as the library is loaded, or NULL
    * (also for a NULL id). */
-  const void *(*get_factory)(const char *factory_id);
+  const void* (*get_factory)(const char* factory_id);
 } rl_plugin_entry_t;
 
 /* The declaration of the entry, so that a misspelt definition does not
@@ -506,14 +503,13 @@ typedef struct rl_model_outcome {
  * which the episode cannot continue (terminal, or unreachable) reports a
  * single self-loop with probability 1, reward 0 and terminal = 1. */
 typedef struct rl_env_tabular_model {
-  rl_status_t (*size)(const rl_env_t *env, uint64_t *states, uint64_t *actions, rl_error_t *err);
+  rl_status_t (*size)(const rl_env_t* env, uint64_t* states, uint64_t* actions, rl_error_t* err);
   /* Writes the outcomes of (state, action) by the buffer protocol above:
    * probabilities in [0, 1] summing to 1 within
    * RL_MODEL_PROBABILITY_TOLERANCE, next states below the number of states.
    * Sampled `step`s follow these probabilities (`rlhost check` tests it). */
-  rl_status_t (*outcomes)(const rl_env_t *env, uint64_t state, uint64_t action,
-                          rl_model_outcome_t *out, size_t capacity, size_t *count,
-                          rl_error_t *err);
+  rl_status_t (*outcomes)(const rl_env_t* env, uint64_t state, uint64_t action,
+                          rl_model_outcome_t* out, size_t capacity, size_t* count, rl_error_t* err);
 } rl_env_tabular_model_t;
 
 /* --- environment: text rendering ----------------------------------------- */
@@ -522,7 +518,7 @@ typedef struct rl_env_tabular_model {
 
 typedef struct rl_env_render_ansi {
   /* Writes the current state as text (ANSI colour allowed) to `out`. */
-  rl_status_t (*render)(const rl_env_t *env, const rl_ostream_t *out, rl_error_t *err);
+  rl_status_t (*render)(const rl_env_t* env, const rl_ostream_t* out, rl_error_t* err);
 } rl_env_render_ansi_t;
 
 /* --- environment: picture of the episode -------------------------------- */
@@ -532,7 +528,7 @@ typedef struct rl_env_render_ansi {
 typedef struct rl_env_render_png {
   /* Writes a PNG picture of the current (or just ended) episode to `out`,
    * e.g. the path taken so far. The host calls it after an episode ends. */
-  rl_status_t (*render)(const rl_env_t *env, const rl_ostream_t *out, rl_error_t *err);
+  rl_status_t (*render)(const rl_env_t* env, const rl_ostream_t* out, rl_error_t* err);
 } rl_env_render_png_t;
 
 /* --- environment and agent: saved state (checkpoints) -------------------- */
@@ -545,13 +541,13 @@ typedef struct rl_env_render_png {
  * instance created with the same parameters and spaces. Called between
  * episodes for agents; for environments at any point after reset. */
 typedef struct rl_env_state {
-  rl_status_t (*save)(const rl_env_t *env, const rl_ostream_t *out, rl_error_t *err);
-  rl_status_t (*load)(const rl_env_t *env, const rl_istream_t *in, rl_error_t *err);
+  rl_status_t (*save)(const rl_env_t* env, const rl_ostream_t* out, rl_error_t* err);
+  rl_status_t (*load)(const rl_env_t* env, const rl_istream_t* in, rl_error_t* err);
 } rl_env_state_t;
 
 typedef struct rl_agent_state {
-  rl_status_t (*save)(const rl_agent_t *agent, const rl_ostream_t *out, rl_error_t *err);
-  rl_status_t (*load)(const rl_agent_t *agent, const rl_istream_t *in, rl_error_t *err);
+  rl_status_t (*save)(const rl_agent_t* agent, const rl_ostream_t* out, rl_error_t* err);
+  rl_status_t (*load)(const rl_agent_t* agent, const rl_istream_t* in, rl_error_t* err);
 } rl_agent_state_t;
 
 /* --- agent: training metrics --------------------------------------------- */
@@ -561,8 +557,8 @@ typedef struct rl_agent_state {
 typedef struct rl_agent_metrics {
   /* Same contract as rl_env_t.episode_metrics: named figures such as a loss
    * or the current epsilon, fixed names and order. */
-  rl_status_t (*metrics)(const rl_agent_t *agent, rl_metric_t *out, size_t capacity,
-                         size_t *count, rl_error_t *err);
+  rl_status_t (*metrics)(const rl_agent_t* agent, rl_metric_t* out, size_t capacity, size_t* count,
+                         rl_error_t* err);
 } rl_agent_metrics_t;
 
 /* --- environment and agent: discrete values as integers ----------------- */
@@ -581,14 +577,14 @@ typedef struct rl_agent_metrics {
 typedef struct rl_env_discrete {
   /* As rl_env_t.step with the action `action` (< n of the action space);
    * writes the next state (< n of the observation space) into `state`. */
-  rl_status_t (*step)(const rl_env_t *env, uint64_t action, uint64_t *state,
-                      rl_step_result_t *result, rl_error_t *err);
+  rl_status_t (*step)(const rl_env_t* env, uint64_t action, uint64_t* state,
+                      rl_step_result_t* result, rl_error_t* err);
 } rl_env_discrete_t;
 
 #define RL_EXT_AGENT_DISCRETE "rl.agent.discrete.v1"
 
 typedef struct rl_discrete_transition {
-  uint64_t action;     /* the action taken */
+  uint64_t action; /* the action taken */
   double reward;
   uint64_t next_state; /* the observation after it */
   uint8_t terminated;  /* as in rl_transition_t */
@@ -598,11 +594,11 @@ typedef struct rl_discrete_transition {
 
 typedef struct rl_agent_discrete {
   /* As rl_agent_t.act for the observation `state`; writes the action. */
-  rl_status_t (*act)(const rl_agent_t *agent, uint64_t state, uint8_t explore, uint64_t *action,
-                     rl_error_t *err);
+  rl_status_t (*act)(const rl_agent_t* agent, uint64_t state, uint8_t explore, uint64_t* action,
+                     rl_error_t* err);
   /* As rl_agent_t.observe. */
-  rl_status_t (*observe)(const rl_agent_t *agent, const rl_discrete_transition_t *transition,
-                         rl_error_t *err);
+  rl_status_t (*observe)(const rl_agent_t* agent, const rl_discrete_transition_t* transition,
+                         rl_error_t* err);
 } rl_agent_discrete_t;
 
 /* --- agent: tabular value function --------------------------------------- */
@@ -611,13 +607,13 @@ typedef struct rl_agent_discrete {
 
 typedef struct rl_agent_tabular_values {
   /* Number of states the agent keeps values for. */
-  rl_status_t (*states)(const rl_agent_t *agent, uint64_t *count, rl_error_t *err);
+  rl_status_t (*states)(const rl_agent_t* agent, uint64_t* count, rl_error_t* err);
   /* v(s) for every state (`length` = states). For action-value agents,
    * max_a q(s, a). */
-  rl_status_t (*values)(const rl_agent_t *agent, double *out, size_t length, rl_error_t *err);
+  rl_status_t (*values)(const rl_agent_t* agent, double* out, size_t length, rl_error_t* err);
   /* The greedy action of every state (`length` = states). */
-  rl_status_t (*greedy_actions)(const rl_agent_t *agent, int64_t *out, size_t length,
-                                rl_error_t *err);
+  rl_status_t (*greedy_actions)(const rl_agent_t* agent, int64_t* out, size_t length,
+                                rl_error_t* err);
 } rl_agent_tabular_values_t;
 
 /* --- host: the environment's model, offered to agents -------------------- */
@@ -627,10 +623,9 @@ typedef struct rl_agent_tabular_values {
 /* Present when the scenario's environment has RL_EXT_ENV_TABULAR_MODEL. The
  * functions have the same contract as the environment's. */
 typedef struct rl_host_env_model {
-  rl_status_t (*size)(const rl_host_t *host, uint64_t *states, uint64_t *actions, rl_error_t *err);
-  rl_status_t (*outcomes)(const rl_host_t *host, uint64_t state, uint64_t action,
-                          rl_model_outcome_t *out, size_t capacity, size_t *count,
-                          rl_error_t *err);
+  rl_status_t (*size)(const rl_host_t* host, uint64_t* states, uint64_t* actions, rl_error_t* err);
+  rl_status_t (*outcomes)(const rl_host_t* host, uint64_t state, uint64_t action,
+                          rl_model_outcome_t* out, size_t capacity, size_t* count, rl_error_t* err);
 } rl_host_env_model_t;
 
 #ifdef __cplusplus

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <rl/plugin.h>
+
 #include <rl/sdk/error.hpp>
 #include <rl/sdk/host.hpp>
 #include <rl/sdk/params.hpp>

@@ -1,8 +1,6 @@
-#include <rl/features/batch_lstd.hpp>
-
-#include <rl/sdk/error.hpp>
-
 #include <cmath>
+#include <rl/features/batch_lstd.hpp>
+#include <rl/sdk/error.hpp>
 #include <sstream>
 
 namespace rl::features {

@@ -1,7 +1,6 @@
-#include <rl/features/box_normalizer.hpp>
-
 #include <algorithm>
 #include <cmath>
+#include <rl/features/box_normalizer.hpp>
 #include <sstream>
 #include <string>
 
@@ -32,7 +31,8 @@ BoxNormalizer BoxNormalizer::from_space(const sdk::Space& box, const std::vector
                                         const std::vector<double>& high, const char* low_name,
                                         const char* high_name) {
   if (!box.is_box())
-    throw sdk::invalid_argument("linear features need a box observation space; this one is discrete");
+    throw sdk::invalid_argument(
+        "linear features need a box observation space; this one is discrete");
   const size_t n = box.size();
   if (!low.empty() && low.size() != n)
     throw sdk::invalid_argument(std::string("'") + low_name + "' has " +
@@ -48,8 +48,10 @@ BoxNormalizer BoxNormalizer::from_space(const sdk::Space& box, const std::vector
     if (!std::isfinite(lo[j]) || !std::isfinite(hi[j]))
       throw sdk::invalid_argument(
           "observation dimension " + std::to_string(j) + " is unbounded ([" + num(lo[j]) + ", " +
-          num(hi[j]) + "]), so features cannot normalise it; give finite bounds for every "
-          "dimension with '" + low_name + "' and '" + high_name + "'");
+          num(hi[j]) +
+          "]), so features cannot normalise it; give finite bounds for every "
+          "dimension with '" +
+          low_name + "' and '" + high_name + "'");
   return BoxNormalizer(std::move(lo), std::move(hi));
 }
 

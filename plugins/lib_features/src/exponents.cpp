@@ -1,8 +1,6 @@
-#include <rl/features/exponents.hpp>
-
-#include <rl/sdk/error.hpp>
-
 #include <cmath>
+#include <rl/features/exponents.hpp>
+#include <rl/sdk/error.hpp>
 #include <string>
 
 namespace rl::features {

@@ -1,14 +1,13 @@
-#include <rl/features/fourier_basis.hpp>
-
-#include <rl/features/exponents.hpp>
-
 #include <cmath>
 #include <numbers>
+#include <rl/features/exponents.hpp>
+#include <rl/features/fourier_basis.hpp>
 
 namespace rl::features {
 
 FourierBasis::FourierBasis(BoxNormalizer normalizer, uint32_t order)
-    : normalizer_(std::move(normalizer)), c_(all_exponents(order, normalizer_.dimensions())),
+    : normalizer_(std::move(normalizer)),
+      c_(all_exponents(order, normalizer_.dimensions())),
       u_(normalizer_.dimensions()) {}
 
 void FourierBasis::compute(std::span<const double> s, FeatureVector& x) const {

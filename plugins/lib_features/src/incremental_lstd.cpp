@@ -1,8 +1,6 @@
-#include <rl/features/incremental_lstd.hpp>
-
-#include <rl/sdk/error.hpp>
-
 #include <cmath>
+#include <rl/features/incremental_lstd.hpp>
+#include <rl/sdk/error.hpp>
 #include <sstream>
 
 namespace rl::features {
@@ -20,9 +18,8 @@ IncrementalLSTD::IncrementalLSTD(size_t d, double epsilon) {
   w_ = Eigen::VectorXd::Zero(n);
 }
 
-void IncrementalLSTD::update(const Eigen::VectorXd& x, double reward,
-                             const Eigen::VectorXd& x_next, bool terminal, double gamma,
-                             double weight) {
+void IncrementalLSTD::update(const Eigen::VectorXd& x, double reward, const Eigen::VectorXd& x_next,
+                             bool terminal, double gamma, double weight) {
   // Â ← Â + c x zᵀ with z = x − γ x' (x' = 0 at a terminal S'); by
   // Sherman–Morrison, with v = Â⁻ᵀ z:
   //   Â⁻¹ ← Â⁻¹ − c (Â⁻¹ x) vᵀ / (1 + c vᵀ x)

@@ -1,8 +1,6 @@
-#include <rl/features/linear_q.hpp>
-
-#include <rl/sdk/error.hpp>
-
 #include <algorithm>
+#include <rl/features/linear_q.hpp>
+#include <rl/sdk/error.hpp>
 
 namespace rl::features {
 

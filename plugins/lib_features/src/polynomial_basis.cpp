@@ -1,13 +1,12 @@
-#include <rl/features/polynomial_basis.hpp>
-
-#include <rl/features/exponents.hpp>
-
 #include <cmath>
+#include <rl/features/exponents.hpp>
+#include <rl/features/polynomial_basis.hpp>
 
 namespace rl::features {
 
 PolynomialBasis::PolynomialBasis(BoxNormalizer normalizer, uint32_t order)
-    : normalizer_(std::move(normalizer)), c_(all_exponents(order, normalizer_.dimensions())),
+    : normalizer_(std::move(normalizer)),
+      c_(all_exponents(order, normalizer_.dimensions())),
       u_(normalizer_.dimensions()) {}
 
 void PolynomialBasis::compute(std::span<const double> s, FeatureVector& x) const {

@@ -1,9 +1,7 @@
-#include <rl/features/rbf_basis.hpp>
-
-#include <rl/features/exponents.hpp>
-#include <rl/sdk/error.hpp>
-
 #include <cmath>
+#include <rl/features/exponents.hpp>
+#include <rl/features/rbf_basis.hpp>
+#include <rl/sdk/error.hpp>
 #include <sstream>
 #include <string>
 

@@ -1,9 +1,7 @@
-#include <rl/features/tile_coding.hpp>
-
-#include <rl/sdk/error.hpp>
-
 #include <cmath>
 #include <limits>
+#include <rl/features/tile_coding.hpp>
+#include <rl/sdk/error.hpp>
 #include <string>
 
 namespace rl::features {
@@ -27,11 +25,12 @@ uint64_t hash_coords(const std::vector<int64_t>& coords) {
 
 TileCoding::TileCoding(BoxNormalizer normalizer, uint32_t tilings, std::vector<uint32_t> tiles,
                        uint64_t hash_size)
-    : normalizer_(std::move(normalizer)), tilings_(tilings), tiles_(std::move(tiles)),
+    : normalizer_(std::move(normalizer)),
+      tilings_(tilings),
+      tiles_(std::move(tiles)),
       hash_size_(hash_size) {
   const size_t n = normalizer_.dimensions();
-  if (tilings_ < 1)
-    throw sdk::invalid_argument("tile coding: 'tilings' is 0; it needs at least 1");
+  if (tilings_ < 1) throw sdk::invalid_argument("tile coding: 'tilings' is 0; it needs at least 1");
   if (tiles_.size() == 1) tiles_.assign(n, tiles_[0]);
   if (tiles_.size() != n)
     throw sdk::invalid_argument("tile coding: 'tiles' has " + std::to_string(tiles_.size()) +
@@ -55,8 +54,11 @@ TileCoding::TileCoding(BoxNormalizer normalizer, uint32_t tilings, std::vector<u
     }
     const double d = per_tiling * tilings_;
     if (d > 1e8)
-      throw sdk::invalid_argument("tile coding: " + std::to_string(tilings_) + " tilings of this "
-                                  "grid need " + std::to_string(d) + " features; use fewer tiles "
+      throw sdk::invalid_argument("tile coding: " + std::to_string(tilings_) +
+                                  " tilings of this "
+                                  "grid need " +
+                                  std::to_string(d) +
+                                  " features; use fewer tiles "
                                   "or set 'hash_size' (at most 1e8 unhashed)");
     dimension_ = static_cast<size_t>(d);
   }

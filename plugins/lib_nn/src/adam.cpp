@@ -1,9 +1,8 @@
-#include "kernels.hpp"
-
+#include <cmath>
 #include <rl/nn/adam.hpp>
 #include <rl/nn/serialize.hpp>
 
-#include <cmath>
+#include "kernels.hpp"
 
 namespace rl::nn {
 
@@ -19,9 +18,9 @@ Adam<T>::Adam(Index parameter_count, T alpha, T beta1, T beta2, T epsilon)
 template <class T>
 void Adam<T>::step(VectorOut<T> theta, const VectorIn<T>& g) {
   if (theta.size() != m_.size() || g.size() != m_.size())
-    throw sdk::invalid_argument("Adam::step: " + std::to_string(theta.size()) +
-                                " parameters and " + std::to_string(g.size()) +
-                                " gradients for an optimiser of " + std::to_string(m_.size()));
+    throw sdk::invalid_argument("Adam::step: " + std::to_string(theta.size()) + " parameters and " +
+                                std::to_string(g.size()) + " gradients for an optimiser of " +
+                                std::to_string(m_.size()));
   ++t_;
   beta1_t_ *= static_cast<double>(beta1_);
   beta2_t_ *= static_cast<double>(beta2_);

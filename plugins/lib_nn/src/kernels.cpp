@@ -5,9 +5,8 @@
 // the CPUID test below has picked their table.
 #include "kernels.hpp"
 
-#include <rl/sdk/error.hpp>
-
 #include <cstdlib>
+#include <rl/sdk/error.hpp>
 #include <string>
 
 namespace rl::nn::kernels {
@@ -37,7 +36,9 @@ const Table<T>& choose() {
   const std::string want = env != nullptr ? env : "";
 #if RL_NN_DISPATCH
   if (want.empty() || want == "auto")
-    return cpu_has_avx512() ? avx512::get<T>() : cpu_has_avx2_fma() ? avx2::get<T>() : generic::get<T>();
+    return cpu_has_avx512()     ? avx512::get<T>()
+           : cpu_has_avx2_fma() ? avx2::get<T>()
+                                : generic::get<T>();
   if (want == "avx512" && cpu_has_avx512()) return avx512::get<T>();
   if (want == "avx2" && cpu_has_avx2_fma()) return avx2::get<T>();
 #else

@@ -5,9 +5,8 @@
 // Internal to rl::nn.
 #pragma once
 
-#include <rl/nn/activation.hpp>
-
 #include <cstddef>
+#include <rl/nn/activation.hpp>
 
 namespace rl::nn::kernels {
 
@@ -22,8 +21,8 @@ struct Table {
   // On entry d (out × n) = dL/da_out; on exit dL/dz = d ⊙ f'(z), computed from
   // a_out = f(z). Then gw (out × in) += d aᵀ and gb += Σ_columns d when gw is
   // non-null, and d_in (in × n) = Wᵀ d when d_in is non-null.
-  void (*backward)(const T* w, const T* a_in, const T* a_out, T* d, T* gw, T* gb, T* d_in,
-                   Size out, Size in, Size n, Activation f);
+  void (*backward)(const T* w, const T* a_in, const T* a_out, T* d, T* gw, T* gb, T* d_in, Size out,
+                   Size in, Size n, Activation f);
   // One Adam step on n parameters (Kingma & Ba 2015, Algorithm 1):
   // m ← β1 m + (1−β1) g, v ← β2 v + (1−β2) g², θ ← θ − step · m / (√v · sqrt_c2 + ε)
   // with step = α / (1 − β1^t) and sqrt_c2 = 1 / √(1 − β2^t).

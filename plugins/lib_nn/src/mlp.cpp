@@ -1,10 +1,9 @@
-#include "kernels.hpp"
-
 #include <rl/nn/mlp.hpp>
 #include <rl/nn/serialize.hpp>
 #include <rl/sdk/error.hpp>
-
 #include <string>
+
+#include "kernels.hpp"
 
 namespace rl::nn {
 

@@ -1,8 +1,7 @@
+#include <algorithm>
 #include <rl/nn/replay_buffer.hpp>
 #include <rl/nn/serialize.hpp>
 #include <rl/sdk/error.hpp>
-
-#include <algorithm>
 #include <string>
 
 namespace rl::nn {
@@ -49,7 +48,8 @@ void ReplayBuffer<T>::add(std::span<const double> observation, std::span<const d
 
 template <class T>
 void ReplayBuffer<T>::sample(Index n, sdk::Rng& rng, Batch& out) const {
-  if (size_ < 1) throw sdk::Error(RL_STATUS_CALL_ORDER, "replay buffer: sample from an empty buffer");
+  if (size_ < 1)
+    throw sdk::Error(RL_STATUS_CALL_ORDER, "replay buffer: sample from an empty buffer");
   if (out.observations.rows() != observation_size_ || out.observations.cols() != n) {
     out.observations.resize(observation_size_, n);
     out.actions.resize(action_size_, n);

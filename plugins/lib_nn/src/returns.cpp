@@ -1,6 +1,5 @@
 #include <rl/nn/returns.hpp>
 #include <rl/sdk/error.hpp>
-
 #include <string>
 
 namespace rl::nn {
@@ -28,7 +27,7 @@ void gae(std::span<const double> rewards, std::span<const double> values, double
   for (size_t t = rewards.size(); t-- > 0;) {
     const double v_next = t + 1 < rewards.size() ? values[t + 1] : last_value;
     const double td_error = rewards[t] + gamma * v_next - values[t];  // δ_t
-    a = td_error + gamma * lambda * a;                                 // A_t = δ_t + γλ A_{t+1}
+    a = td_error + gamma * lambda * a;                                // A_t = δ_t + γλ A_{t+1}
     advantages[t] = a;
   }
 }

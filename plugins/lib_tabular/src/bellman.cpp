@@ -1,6 +1,5 @@
-#include <rl/tabular/bellman.hpp>
-
 #include <cmath>
+#include <rl/tabular/bellman.hpp>
 #include <string>
 
 namespace rl::tabular {
@@ -24,8 +23,10 @@ void validate_model(const char* agent, const Mdp& mdp) {
                                       " to state " + std::to_string(o.next_state) +
                                       ", outside its " + std::to_string(mdp.states) + " states");
         if (!(o.probability >= 0.0) || !std::isfinite(o.reward))
-          throw sdk::invalid_argument(who + ": the environment's model has a negative or "
-                                            "non-finite probability or reward for " + pair);
+          throw sdk::invalid_argument(who +
+                                      ": the environment's model has a negative or "
+                                      "non-finite probability or reward for " +
+                                      pair);
         total += o.probability;
       }
       if (std::abs(total - 1.0) > 1e-9)

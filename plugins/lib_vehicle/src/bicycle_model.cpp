@@ -1,7 +1,6 @@
+#include <cmath>
 #include <vehicle/bicycle_model.hpp>
 #include <vehicle/fiala.hpp>
-
-#include <cmath>
 
 namespace rl::vehicle {
 

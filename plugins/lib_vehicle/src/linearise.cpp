@@ -1,9 +1,7 @@
-#include <vehicle/linearise.hpp>
-
-#include <unsupported/Eigen/MatrixFunctions>
-
 #include <algorithm>
 #include <cmath>
+#include <unsupported/Eigen/MatrixFunctions>
+#include <vehicle/linearise.hpp>
 
 namespace rl::vehicle {
 

@@ -33,7 +33,8 @@ class BadModel : public rl::sdk::Env, public rl::sdk::TabularModel {
       return;
     }
     const uint64_t next = s + 1;
-    out.push_back({0.9, next, next == 2 ? 1.0 : 0.0, static_cast<uint8_t>(next == 2), {}});  // the flaw: 0.9
+    out.push_back(
+        {0.9, next, next == 2 ? 1.0 : 0.0, static_cast<uint8_t>(next == 2), {}});  // the flaw: 0.9
   }
 
  private:

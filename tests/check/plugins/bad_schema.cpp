@@ -8,7 +8,8 @@ class FirstAction : public rl::sdk::Agent {
  public:
   FirstAction(const rl::sdk::Params&, const rl::sdk::Space&, const rl::sdk::Space& action,
               const rl::sdk::Host&, uint64_t) {
-    if (!action.is_discrete()) throw rl::sdk::invalid_argument("bad_schema: needs a discrete action space");
+    if (!action.is_discrete())
+      throw rl::sdk::invalid_argument("bad_schema: needs a discrete action space");
   }
   void act(std::span<const double>, bool, std::span<double> action) override { action[0] = 0.0; }
 };

@@ -8,7 +8,6 @@
  *                           (it writes into the host's probe slot).
  * Otherwise it conforms. */
 #include <rl/plugin.h>
-
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -20,13 +19,13 @@ typedef struct {
   rl_env_t env;
 } counter;
 
-static void fail(rl_error_t *err, const char *message) {
+static void fail(rl_error_t* err, const char* message) {
   snprintf(err->message, sizeof err->message, PLUGIN_ID ": %s", message);
 }
 
-static void destroy(const rl_env_t *env) { free(env->data); }
+static void destroy(const rl_env_t* env) { free(env->data); }
 
-static rl_status_t observation_space(const rl_env_t *env, rl_space_t *out, rl_error_t *err) {
+static rl_status_t observation_space(const rl_env_t* env, rl_space_t* out, rl_error_t* err) {
   (void)env;
   (void)err;
   memset(out, 0, sizeof *out);
@@ -36,7 +35,7 @@ static rl_status_t observation_space(const rl_env_t *env, rl_space_t *out, rl_er
   return RL_STATUS_OK;
 }
 
-static rl_status_t action_space(const rl_env_t *env, rl_space_t *out, rl_error_t *err) {
+static rl_status_t action_space(const rl_env_t* env, rl_space_t* out, rl_error_t* err) {
   (void)env;
   (void)err;
   memset(out, 0, sizeof *out);
@@ -46,9 +45,9 @@ static rl_status_t action_space(const rl_env_t *env, rl_space_t *out, rl_error_t
   return RL_STATUS_OK;
 }
 
-static rl_status_t reset(const rl_env_t *env, uint64_t seed, double *observation, size_t length,
-                         rl_error_t *err) {
-  counter *self = env->data;
+static rl_status_t reset(const rl_env_t* env, uint64_t seed, double* observation, size_t length,
+                         rl_error_t* err) {
+  counter* self = env->data;
   (void)seed;
   if (length != 1) {
     fail(err, "the observation buffer must hold 1 element");
@@ -61,10 +60,10 @@ static rl_status_t reset(const rl_env_t *env, uint64_t seed, double *observation
   return RL_STATUS_OK;
 }
 
-static rl_status_t step(const rl_env_t *env, const double *action, size_t action_length,
-                        double *observation, size_t observation_length, rl_step_result_t *result,
-                        rl_error_t *err) {
-  counter *self = env->data;
+static rl_status_t step(const rl_env_t* env, const double* action, size_t action_length,
+                        double* observation, size_t observation_length, rl_step_result_t* result,
+                        rl_error_t* err) {
+  counter* self = env->data;
 #ifndef FLAW_STEP_BEFORE_RESET
   if (!self->started) {
     fail(err, "step before reset");
@@ -96,9 +95,9 @@ static rl_status_t step(const rl_env_t *env, const double *action, size_t action
   return RL_STATUS_OK;
 }
 
-static rl_status_t episode_metrics(const rl_env_t *env, rl_metric_t *out, size_t capacity,
-                                   size_t *count, rl_error_t *err) {
-  counter *self = env->data;
+static rl_status_t episode_metrics(const rl_env_t* env, rl_metric_t* out, size_t capacity,
+                                   size_t* count, rl_error_t* err) {
+  counter* self = env->data;
   (void)err;
   *count = 1;
 #ifndef FLAW_METRICS_CAPACITY
@@ -111,31 +110,37 @@ static rl_status_t episode_metrics(const rl_env_t *env, rl_metric_t *out, size_t
   return RL_STATUS_OK;
 }
 
-static const void *get_extension(const rl_env_t *env, const char *id) {
+static const void* get_extension(const rl_env_t* env, const char* id) {
   (void)env;
   (void)id;
   return NULL;
 }
 
 static const rl_plugin_descriptor_t descriptor = {
-    RL_ABI_VERSION_INIT, PLUGIN_ID, "Counter", "1.0.0", RL_PLUGIN_ENVIRONMENT,
-    "Test plugin: a counter environment with one flaw.", NULL, 0};
+    RL_ABI_VERSION_INIT,
+    PLUGIN_ID,
+    "Counter",
+    "1.0.0",
+    RL_PLUGIN_ENVIRONMENT,
+    "Test plugin: a counter environment with one flaw.",
+    NULL,
+    0};
 
-static uint32_t count(const rl_plugin_factory_t *factory) {
+static uint32_t count(const rl_plugin_factory_t* factory) {
   (void)factory;
   return 1;
 }
 
-static const rl_plugin_descriptor_t *get_descriptor(const rl_plugin_factory_t *factory,
+static const rl_plugin_descriptor_t* get_descriptor(const rl_plugin_factory_t* factory,
                                                     uint32_t index) {
   (void)factory;
   return index == 0 ? &descriptor : NULL;
 }
 
-static rl_status_t create_env(const rl_plugin_factory_t *factory, const char *id,
-                              const rl_params_t *params, const rl_host_t *host, rl_env_t **out,
-                              rl_error_t *err) {
-  counter *self;
+static rl_status_t create_env(const rl_plugin_factory_t* factory, const char* id,
+                              const rl_params_t* params, const rl_host_t* host, rl_env_t** out,
+                              rl_error_t* err) {
+  counter* self;
   (void)factory;
   (void)params;
   (void)host;
@@ -161,10 +166,10 @@ static rl_status_t create_env(const rl_plugin_factory_t *factory, const char *id
   return RL_STATUS_OK;
 }
 
-static rl_status_t create_agent(const rl_plugin_factory_t *factory, const char *id,
-                                const rl_params_t *params, const rl_space_t *observation_space,
-                                const rl_space_t *action_space, const rl_host_t *host,
-                                uint64_t seed, rl_agent_t **out, rl_error_t *err) {
+static rl_status_t create_agent(const rl_plugin_factory_t* factory, const char* id,
+                                const rl_params_t* params, const rl_space_t* observation_space,
+                                const rl_space_t* action_space, const rl_host_t* host,
+                                uint64_t seed, rl_agent_t** out, rl_error_t* err) {
   (void)factory;
   (void)id;
   (void)params;
@@ -179,7 +184,7 @@ static rl_status_t create_agent(const rl_plugin_factory_t *factory, const char *
 
 static const rl_plugin_factory_t factory = {count, get_descriptor, create_env, create_agent};
 
-static const void *get_factory(const char *factory_id) {
+static const void* get_factory(const char* factory_id) {
   return strcmp(factory_id, RL_PLUGIN_FACTORY_ID) == 0 ? &factory : NULL;
 }
 

@@ -1,8 +1,7 @@
 // Flaw: step calls abort() on its third call (a plugin must report errors as
 // statuses, never exit or abort). The checker must survive and say so.
-#include <rl/sdk.hpp>
-
 #include <cstdlib>
+#include <rl/sdk.hpp>
 
 namespace {
 
@@ -25,8 +24,8 @@ class CrashStep : public rl::sdk::Env {
   int steps_ = 0;
 };
 
-constexpr auto kDescriptor = rl::sdk::env_descriptor(
-    "crash_step", "Crash in step", "1.0.0", "Test plugin: aborts inside step.");
+constexpr auto kDescriptor = rl::sdk::env_descriptor("crash_step", "Crash in step", "1.0.0",
+                                                     "Test plugin: aborts inside step.");
 
 }  // namespace
 

@@ -5,7 +5,6 @@
  *   FLAW_ACT_BEFORE_BEGIN  act outside an episode is accepted.
  * Otherwise it conforms. */
 #include <rl/plugin.h>
-
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -21,14 +20,14 @@ typedef struct {
   rl_agent_t agent;
 } first_action;
 
-static void fail(rl_error_t *err, const char *message) {
+static void fail(rl_error_t* err, const char* message) {
   snprintf(err->message, sizeof err->message, PLUGIN_ID ": %s", message);
 }
 
-static void destroy(const rl_agent_t *agent) { free(agent->data); }
+static void destroy(const rl_agent_t* agent) { free(agent->data); }
 
-static rl_status_t begin_episode(const rl_agent_t *agent, uint8_t training, rl_error_t *err) {
-  first_action *self = agent->data;
+static rl_status_t begin_episode(const rl_agent_t* agent, uint8_t training, rl_error_t* err) {
+  first_action* self = agent->data;
   (void)training;
   if (self->in_episode) {
     fail(err, "begin_episode inside an episode");
@@ -38,9 +37,10 @@ static rl_status_t begin_episode(const rl_agent_t *agent, uint8_t training, rl_e
   return RL_STATUS_OK;
 }
 
-static rl_status_t act(const rl_agent_t *agent, const double *observation, size_t observation_length,
-                       uint8_t explore, double *action, size_t action_length, rl_error_t *err) {
-  first_action *self = agent->data;
+static rl_status_t act(const rl_agent_t* agent, const double* observation,
+                       size_t observation_length, uint8_t explore, double* action,
+                       size_t action_length, rl_error_t* err) {
+  first_action* self = agent->data;
   (void)observation;
   (void)observation_length;
   (void)explore;
@@ -61,9 +61,9 @@ static rl_status_t act(const rl_agent_t *agent, const double *observation, size_
   return RL_STATUS_OK;
 }
 
-static rl_status_t observe(const rl_agent_t *agent, const rl_transition_t *transition,
-                           rl_error_t *err) {
-  first_action *self = agent->data;
+static rl_status_t observe(const rl_agent_t* agent, const rl_transition_t* transition,
+                           rl_error_t* err) {
+  first_action* self = agent->data;
   (void)transition;
   if (!self->in_episode) {
     fail(err, "observe outside an episode");
@@ -72,8 +72,8 @@ static rl_status_t observe(const rl_agent_t *agent, const rl_transition_t *trans
   return RL_STATUS_OK;
 }
 
-static rl_status_t end_episode(const rl_agent_t *agent, uint32_t reason, rl_error_t *err) {
-  first_action *self = agent->data;
+static rl_status_t end_episode(const rl_agent_t* agent, uint32_t reason, rl_error_t* err) {
+  first_action* self = agent->data;
   (void)reason;
   if (!self->in_episode) {
     fail(err, "end_episode outside an episode");
@@ -83,30 +83,35 @@ static rl_status_t end_episode(const rl_agent_t *agent, uint32_t reason, rl_erro
   return RL_STATUS_OK;
 }
 
-static const void *get_extension(const rl_agent_t *agent, const char *id) {
+static const void* get_extension(const rl_agent_t* agent, const char* id) {
   (void)agent;
   (void)id;
   return NULL;
 }
 
-static const rl_plugin_descriptor_t descriptor = {
-    RL_ABI_VERSION_INIT, PLUGIN_ID, "First action", "1.0.0", RL_PLUGIN_AGENT,
-    "Test plugin: always action 0, with one flaw.", NULL, 0};
+static const rl_plugin_descriptor_t descriptor = {RL_ABI_VERSION_INIT,
+                                                  PLUGIN_ID,
+                                                  "First action",
+                                                  "1.0.0",
+                                                  RL_PLUGIN_AGENT,
+                                                  "Test plugin: always action 0, with one flaw.",
+                                                  NULL,
+                                                  0};
 
-static uint32_t count(const rl_plugin_factory_t *factory) {
+static uint32_t count(const rl_plugin_factory_t* factory) {
   (void)factory;
   return 1;
 }
 
-static const rl_plugin_descriptor_t *get_descriptor(const rl_plugin_factory_t *factory,
+static const rl_plugin_descriptor_t* get_descriptor(const rl_plugin_factory_t* factory,
                                                     uint32_t index) {
   (void)factory;
   return index == 0 ? &descriptor : NULL;
 }
 
-static rl_status_t create_env(const rl_plugin_factory_t *factory, const char *id,
-                              const rl_params_t *params, const rl_host_t *host, rl_env_t **out,
-                              rl_error_t *err) {
+static rl_status_t create_env(const rl_plugin_factory_t* factory, const char* id,
+                              const rl_params_t* params, const rl_host_t* host, rl_env_t** out,
+                              rl_error_t* err) {
   (void)factory;
   (void)id;
   (void)params;
@@ -116,11 +121,11 @@ static rl_status_t create_env(const rl_plugin_factory_t *factory, const char *id
   return RL_STATUS_INVALID_ARGUMENT;
 }
 
-static rl_status_t create_agent(const rl_plugin_factory_t *factory, const char *id,
-                                const rl_params_t *params, const rl_space_t *observation_space,
-                                const rl_space_t *action_space, const rl_host_t *host,
-                                uint64_t seed, rl_agent_t **out, rl_error_t *err) {
-  first_action *self;
+static rl_status_t create_agent(const rl_plugin_factory_t* factory, const char* id,
+                                const rl_params_t* params, const rl_space_t* observation_space,
+                                const rl_space_t* action_space, const rl_host_t* host,
+                                uint64_t seed, rl_agent_t** out, rl_error_t* err) {
+  first_action* self;
   (void)factory;
   (void)params;
   (void)observation_space;
@@ -153,7 +158,7 @@ static rl_status_t create_agent(const rl_plugin_factory_t *factory, const char *
 
 static const rl_plugin_factory_t factory = {count, get_descriptor, create_env, create_agent};
 
-static const void *get_factory(const char *factory_id) {
+static const void* get_factory(const char* factory_id) {
   return strcmp(factory_id, RL_PLUGIN_FACTORY_ID) == 0 ? &factory : NULL;
 }
 

@@ -1,7 +1,7 @@
 // Flaw: reset never returns. The checker's timeout must end the check.
-#include <rl/sdk.hpp>
-
 #include <unistd.h>
+
+#include <rl/sdk.hpp>
 
 namespace {
 
@@ -19,8 +19,8 @@ class HangReset : public rl::sdk::Env {
   }
 };
 
-constexpr auto kDescriptor = rl::sdk::env_descriptor(
-    "hang_reset", "Hang in reset", "1.0.0", "Test plugin: reset never returns.");
+constexpr auto kDescriptor = rl::sdk::env_descriptor("hang_reset", "Hang in reset", "1.0.0",
+                                                     "Test plugin: reset never returns.");
 
 }  // namespace
 

@@ -10,7 +10,8 @@ class LossyCheckpoint : public rl::sdk::Agent, public rl::sdk::Checkpointable {
   LossyCheckpoint(const rl::sdk::Params&, const rl::sdk::Space&, const rl::sdk::Space& action,
                   const rl::sdk::Host&, uint64_t seed)
       : counts_(action.is_discrete() ? action.n() : 0), rng_(seed) {
-    if (counts_.empty()) throw rl::sdk::invalid_argument("lossy_checkpoint: needs a discrete action space");
+    if (counts_.empty())
+      throw rl::sdk::invalid_argument("lossy_checkpoint: needs a discrete action space");
   }
   void act(std::span<const double>, bool, std::span<double> action) override {
     const uint64_t a = rng_.below(counts_.size());
@@ -27,8 +28,9 @@ class LossyCheckpoint : public rl::sdk::Agent, public rl::sdk::Checkpointable {
   rl::sdk::Rng rng_;
 };
 
-constexpr auto kDescriptor = rl::sdk::agent_descriptor(
-    "lossy_checkpoint", "Lossy checkpoint", "1.0.0", "Test plugin: the checkpoint forgets the generator.");
+constexpr auto kDescriptor =
+    rl::sdk::agent_descriptor("lossy_checkpoint", "Lossy checkpoint", "1.0.0",
+                              "Test plugin: the checkpoint forgets the generator.");
 
 }  // namespace
 

@@ -5,7 +5,8 @@
 
 namespace {
 
-class OneStepGreedy : public rl::sdk::Agent, public rl::sdk::Checkpointable,
+class OneStepGreedy : public rl::sdk::Agent,
+                      public rl::sdk::Checkpointable,
                       public rl::sdk::TrainingMetrics {
  public:
   OneStepGreedy(const rl::sdk::Params&, const rl::sdk::Space& observation,

@@ -30,8 +30,8 @@ class ObsOutside : public rl::sdk::Env {
   int t_ = 0;
 };
 
-constexpr auto kDescriptor = rl::sdk::env_descriptor(
-    "obs_outside", "Observation outside", "1.0.0", "Test plugin: observations leave their box.");
+constexpr auto kDescriptor = rl::sdk::env_descriptor("obs_outside", "Observation outside", "1.0.0",
+                                                     "Test plugin: observations leave their box.");
 
 }  // namespace
 

@@ -12,7 +12,7 @@ class OutOfSpace : public rl::sdk::Agent {
   void act(std::span<const double>, bool, std::span<double> action) override {
     for (size_t i = 0; i < action.size(); ++i)
       action[i] = action_.is_discrete() ? static_cast<double>(action_.n())  // the flaw
-                                        : action_.high()[i] + 1.0;         // the flaw
+                                        : action_.high()[i] + 1.0;          // the flaw
   }
 
  private:

@@ -1,9 +1,8 @@
 // Flaw: reset draws its start from the C library's global generator
 // (std::rand) instead of an rl::sdk::Rng seeded by reset(seed), so the same
 // seed gives a different episode. Otherwise conforming.
-#include <rl/sdk.hpp>
-
 #include <cstdlib>
+#include <rl/sdk.hpp>
 
 namespace {
 
@@ -30,8 +29,8 @@ class RandReset : public rl::sdk::Env {
   int t_ = 0;
 };
 
-constexpr auto kDescriptor = rl::sdk::env_descriptor(
-    "rand_reset", "Reset from rand()", "1.0.0", "Test plugin: reset ignores its seed.");
+constexpr auto kDescriptor = rl::sdk::env_descriptor("rand_reset", "Reset from rand()", "1.0.0",
+                                                     "Test plugin: reset ignores its seed.");
 
 }  // namespace
 

@@ -27,8 +27,8 @@ class ShiftingMetrics : public rl::sdk::Env {
   int t_ = 0;
 };
 
-constexpr auto kDescriptor = rl::sdk::env_descriptor(
-    "shifting_metrics", "Shifting metrics", "1.0.0", "Test plugin: metric names change.");
+constexpr auto kDescriptor = rl::sdk::env_descriptor("shifting_metrics", "Shifting metrics",
+                                                     "1.0.0", "Test plugin: metric names change.");
 
 }  // namespace
 

@@ -1,10 +1,9 @@
 /* A plugin built for a future ABI major version: the host must refuse it
  * before calling any of its code. */
 #include <rl/plugin.h>
-
 #include <stdlib.h>
 
-static const void *get_factory(const char *id) {
+static const void* get_factory(const char* id) {
   (void)id;
   abort(); /* never reached: the host reads abi_version first */
 }

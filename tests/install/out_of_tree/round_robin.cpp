@@ -8,7 +8,8 @@ class RoundRobin : public rl::sdk::Agent {
   RoundRobin(const rl::sdk::Params& params, const rl::sdk::Space&, const rl::sdk::Space& action,
              const rl::sdk::Host&, uint64_t)
       : n_(action.n()), next_(static_cast<uint64_t>(params.integer("first")) % action.n()) {
-    if (!action.is_discrete()) throw rl::sdk::invalid_argument("round_robin: needs discrete actions");
+    if (!action.is_discrete())
+      throw rl::sdk::invalid_argument("round_robin: needs discrete actions");
   }
   void act(std::span<const double>, bool, std::span<double> action) override {
     action[0] = static_cast<double>(next_);

@@ -19,7 +19,8 @@ namespace {
 
 class Idle : public rl::sdk::Agent {
  public:
-  Idle(const rl::sdk::Params&, const rl::sdk::Space&, const rl::sdk::Space&, const rl::sdk::Host&, uint64_t) {}
+  Idle(const rl::sdk::Params&, const rl::sdk::Space&, const rl::sdk::Space&, const rl::sdk::Host&,
+       uint64_t) {}
   void act(std::span<const double>, bool, std::span<double> action) override { action[0] = 0; }
 };
 

@@ -5,7 +5,7 @@
 #include <stddef.h>
 
 #if defined(WRONG_ABI) || defined(NO_ENTRY)
-static const void *get_factory(const char *id) {
+static const void* get_factory(const char* id) {
   (void)id;
   return NULL;
 }
@@ -17,7 +17,7 @@ RL_EXPORT const rl_plugin_entry_t rl_plugin_entry = {{99, 0, 0}, get_factory};
 RL_EXPORT const rl_plugin_entry_t rl_plugin_entri = {RL_ABI_VERSION_INIT, get_factory};
 #elif defined(MISSING_DEP)
 int iso_gone_function(void);
-static const void *get_factory_dep(const char *id) {
+static const void* get_factory_dep(const char* id) {
   (void)id;
   return iso_gone_function() ? NULL : NULL;
 }

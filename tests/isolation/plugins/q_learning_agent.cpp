@@ -2,23 +2,29 @@
 // the "next submission" in the isolation tests and in the benchmark; it has
 // checkpoints and training metrics, to test them across the boundary.
 #include <rl/sdk.hpp>
-
 #include <vector>
 
 namespace {
 
-class QLearning : public rl::sdk::Agent, public rl::sdk::Checkpointable, public rl::sdk::TrainingMetrics {
+class QLearning : public rl::sdk::Agent,
+                  public rl::sdk::Checkpointable,
+                  public rl::sdk::TrainingMetrics {
  public:
   QLearning(const rl::sdk::Params& p, const rl::sdk::Space& obs, const rl::sdk::Space& act,
             const rl::sdk::Host&, uint64_t seed)
-      : alpha_(p.real("alpha")), gamma_(p.real("gamma")), epsilon_(p.real("epsilon")),
-        actions_(act.n()), q_(obs.n() * act.n(), 0.0), rng_(seed) {
+      : alpha_(p.real("alpha")),
+        gamma_(p.real("gamma")),
+        epsilon_(p.real("epsilon")),
+        actions_(act.n()),
+        q_(obs.n() * act.n(), 0.0),
+        rng_(seed) {
     if (!obs.is_discrete() || !act.is_discrete())
       throw rl::sdk::invalid_argument("iso_good needs discrete observation and action spaces");
   }
   void act(std::span<const double> observation, bool explore, std::span<double> action) override {
     const auto s = static_cast<uint64_t>(observation[0]);
-    action[0] = static_cast<double>(explore && rng_.uniform() < epsilon_ ? rng_.below(actions_) : greedy(s));
+    action[0] = static_cast<double>(explore && rng_.uniform() < epsilon_ ? rng_.below(actions_)
+                                                                         : greedy(s));
     state_ = s;
   }
   void observe(const rl::sdk::Transition& t) override {
@@ -59,13 +65,15 @@ class QLearning : public rl::sdk::Agent, public rl::sdk::Checkpointable, public 
 };
 
 constexpr rl_param_spec_t kParams[] = {
-    {"alpha", RL_PARAM_REAL, RL_PARAM_HAS_MIN | RL_PARAM_HAS_MAX, 0, 1, "0.5", nullptr, "Step size."},
-    {"gamma", RL_PARAM_REAL, RL_PARAM_HAS_MIN | RL_PARAM_HAS_MAX, 0, 1, "0.9", nullptr, "Discount."},
+    {"alpha", RL_PARAM_REAL, RL_PARAM_HAS_MIN | RL_PARAM_HAS_MAX, 0, 1, "0.5", nullptr,
+     "Step size."},
+    {"gamma", RL_PARAM_REAL, RL_PARAM_HAS_MIN | RL_PARAM_HAS_MAX, 0, 1, "0.9", nullptr,
+     "Discount."},
     {"epsilon", RL_PARAM_REAL, RL_PARAM_HAS_MIN | RL_PARAM_HAS_MAX, 0, 1, "0.1", nullptr,
      "Probability of a random action while exploring."},
 };
-constexpr auto kDesc = rl::sdk::agent_descriptor("q_learning", "Q-learning", "1.0.0",
-                                                 "Tabular Q-learning for the isolation tests.", kParams);
+constexpr auto kDesc = rl::sdk::agent_descriptor(
+    "q_learning", "Q-learning", "1.0.0", "Tabular Q-learning for the isolation tests.", kParams);
 
 }  // namespace
 

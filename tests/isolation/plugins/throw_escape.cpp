@@ -7,8 +7,9 @@
 
 namespace {
 
-const rl_plugin_descriptor_t kDesc = {RL_ABI_VERSION_INIT, "throw_escape", "Throw escape", "1.0.0",
-                                      RL_PLUGIN_AGENT, "Throws from act.", nullptr, 0};
+const rl_plugin_descriptor_t kDesc = {
+    RL_ABI_VERSION_INIT, "throw_escape",     "Throw escape", "1.0.0",
+    RL_PLUGIN_AGENT,     "Throws from act.", nullptr,        0};
 
 void destroy(const rl_agent_t* a) { delete a; }
 rl_status_t begin(const rl_agent_t*, uint8_t, rl_error_t*) { return RL_STATUS_OK; }
@@ -23,12 +24,13 @@ uint32_t count(const rl_plugin_factory_t*) { return 1; }
 const rl_plugin_descriptor_t* descriptor(const rl_plugin_factory_t*, uint32_t i) {
   return i == 0 ? &kDesc : nullptr;
 }
-rl_status_t create_env(const rl_plugin_factory_t*, const char*, const rl_params_t*, const rl_host_t*,
-                       rl_env_t**, rl_error_t*) {
+rl_status_t create_env(const rl_plugin_factory_t*, const char*, const rl_params_t*,
+                       const rl_host_t*, rl_env_t**, rl_error_t*) {
   return RL_STATUS_UNSUPPORTED;
 }
-rl_status_t create_agent(const rl_plugin_factory_t*, const char*, const rl_params_t*, const rl_space_t*,
-                         const rl_space_t*, const rl_host_t*, uint64_t, rl_agent_t** out, rl_error_t*) {
+rl_status_t create_agent(const rl_plugin_factory_t*, const char*, const rl_params_t*,
+                         const rl_space_t*, const rl_space_t*, const rl_host_t*, uint64_t,
+                         rl_agent_t** out, rl_error_t*) {
   *out = new rl_agent_t{&kDesc, nullptr, &destroy, &begin, &act, &observe, &end, &ext};
   return RL_STATUS_OK;
 }

@@ -8,11 +8,11 @@ namespace rl::host {
 
 // Exit statuses of `rlhost`.
 enum ExitStatus : int {
-  kExitPassed = 0,          // all expectations met
+  kExitPassed = 0,  // all expectations met
   kExitExpectationFailed = 1,
-  kExitUsage = 2,           // bad command line or bad scenario
-  kExitPluginFailed = 3,    // load error, error status, invalid action
-  kExitHalted = 4           // --halt-after: stopped at a checkpoint; continue with --resume
+  kExitUsage = 2,         // bad command line or bad scenario
+  kExitPluginFailed = 3,  // load error, error status, invalid action
+  kExitHalted = 4         // --halt-after: stopped at a checkpoint; continue with --resume
 };
 
 // Bad command line, or a scenario that cannot run as written.

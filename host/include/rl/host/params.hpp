@@ -3,7 +3,6 @@
 #pragma once
 
 #include <rl/plugin.h>
-
 #include <toml++/toml.h>
 
 #include <memory>

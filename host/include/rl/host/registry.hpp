@@ -1,10 +1,9 @@
 // rl/host/registry.hpp — finding plugins by id on the plugin path, or by file.
 #pragma once
 
-#include <rl/host/plugin_library.hpp>
-
 #include <map>
 #include <memory>
+#include <rl/host/plugin_library.hpp>
 #include <string>
 #include <vector>
 

@@ -2,9 +2,9 @@
 #pragma once
 
 #include <rl/plugin.h>
-#include <rl/sdk/error.hpp>
 
 #include <cstdint>
+#include <rl/sdk/error.hpp>
 #include <string>
 #include <vector>
 
@@ -62,7 +62,8 @@ struct TabularMdp {
     for (uint64_t s = 0; s < mdp.states; ++s) {
       for (uint64_t a = 0; a < mdp.actions; ++a) {
         size_t count = 0;
-        rl_status_t st = model->outcomes(host.c(), s, a, buffer.data(), buffer.size(), &count, &err);
+        rl_status_t st =
+            model->outcomes(host.c(), s, a, buffer.data(), buffer.size(), &count, &err);
         if (st == RL_STATUS_BUFFER_TOO_SMALL) {
           buffer.resize(count);
           st = model->outcomes(host.c(), s, a, buffer.data(), buffer.size(), &count, &err);

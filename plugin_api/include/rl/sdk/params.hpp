@@ -2,10 +2,10 @@
 #pragma once
 
 #include <rl/plugin.h>
-#include <rl/sdk/error.hpp>
 
 #include <cstdint>
 #include <cstring>
+#include <rl/sdk/error.hpp>
 #include <string>
 #include <vector>
 

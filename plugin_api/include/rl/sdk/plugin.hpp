@@ -14,6 +14,11 @@
 #pragma once
 
 #include <rl/plugin.h>
+
+#include <bit>
+#include <cstddef>
+#include <cstring>
+#include <memory>
 #include <rl/sdk/error.hpp>
 #include <rl/sdk/host.hpp>
 #include <rl/sdk/params.hpp>
@@ -21,11 +26,6 @@
 #include <rl/sdk/schema.hpp>
 #include <rl/sdk/serialize.hpp>
 #include <rl/sdk/space.hpp>
-
-#include <bit>
-#include <cstddef>
-#include <cstring>
-#include <memory>
 #include <span>
 #include <string>
 #include <type_traits>
@@ -174,14 +174,14 @@ constexpr rl_plugin_descriptor_t agent_descriptor(const char* id, const char* na
 template <const auto& Schema>
 rl_plugin_descriptor_t env_descriptor(const char* id, const char* name, const char* version,
                                       const char* description) {
-  return {RL_ABI_VERSION_INIT, id,          name, version, RL_PLUGIN_ENVIRONMENT,
-          description,         spec_table<Schema>(),    Schema.size};
+  return {RL_ABI_VERSION_INIT,  id,         name, version, RL_PLUGIN_ENVIRONMENT, description,
+          spec_table<Schema>(), Schema.size};
 }
 template <const auto& Schema>
 rl_plugin_descriptor_t agent_descriptor(const char* id, const char* name, const char* version,
                                         const char* description) {
-  return {RL_ABI_VERSION_INIT, id,          name, version, RL_PLUGIN_AGENT,
-          description,         spec_table<Schema>(),    Schema.size};
+  return {RL_ABI_VERSION_INIT,  id,         name, version, RL_PLUGIN_AGENT, description,
+          spec_table<Schema>(), Schema.size};
 }
 
 constexpr rl_plugin_descriptor_t agent_descriptor(const char* id, const char* name,
@@ -206,7 +206,7 @@ inline rl_status_t copy_metrics(const std::vector<Metric>& metrics, rl_metric_t*
 }
 
 [[noreturn, gnu::cold, gnu::noinline]] inline void throw_outside(const char* what, uint64_t value,
-                                                                uint64_t n) {
+                                                                 uint64_t n) {
   throw invalid_argument(std::string(what) + " " + std::to_string(value) +
                          " lies outside discrete(" + std::to_string(n) + ")");
 }
@@ -216,7 +216,7 @@ inline void check_index(uint64_t value, uint64_t n, const char* what) {
 }
 
 [[noreturn, gnu::cold, gnu::noinline]] inline void throw_length(size_t got, uint64_t want,
-                                                               const char* what) {
+                                                                const char* what) {
   throw invalid_argument(std::string(what) + " has " + std::to_string(got) +
                          " elements; the space needs " + std::to_string(want));
 }
@@ -256,9 +256,8 @@ struct EnvBox {
       b.impl->reset(seed, std::span<double>(obs, len));
     });
   }
-  static rl_status_t step(const rl_env_t* env, const double* action, size_t action_len,
-                          double* obs, size_t obs_len, rl_step_result_t* result,
-                          rl_error_t* err) {
+  static rl_status_t step(const rl_env_t* env, const double* action, size_t action_len, double* obs,
+                          size_t obs_len, rl_step_result_t* result, rl_error_t* err) {
     auto& b = of(env);
     return guard(err, [&] {
       b.require_running();
@@ -292,7 +291,8 @@ struct EnvBox {
     static_assert(offsetof(rl_step_result_t, terminated) == 8 && sizeof(rl_step_result_t) == 16);
     // terminated, truncated and the reserved bytes, put together in a register
     const uint64_t t = r.terminated, u = r.truncated;
-    const uint64_t flags = std::endian::native == std::endian::little ? t | u << 8 : t << 56 | u << 48;
+    const uint64_t flags =
+        std::endian::native == std::endian::little ? t | u << 8 : t << 56 | u << 48;
     std::memcpy(&result->reward, &r.reward, sizeof(double));
     std::memcpy(&result->terminated, &flags, sizeof flags);
     if (r.terminated || r.truncated) phase = Phase::Ended;
@@ -388,8 +388,7 @@ struct EnvBox {
       return &model;
     if (std::strcmp(id, RL_EXT_ENV_RENDER_ANSI) == 0 && dynamic_cast<AnsiRender*>(impl))
       return &ansi;
-    if (std::strcmp(id, RL_EXT_ENV_RENDER_PNG) == 0 && dynamic_cast<PngRender*>(impl))
-      return &png;
+    if (std::strcmp(id, RL_EXT_ENV_RENDER_PNG) == 0 && dynamic_cast<PngRender*>(impl)) return &png;
     if (std::strcmp(id, RL_EXT_ENV_STATE) == 0 && dynamic_cast<Checkpointable*>(impl))
       return &state;
     return nullptr;
@@ -404,8 +403,8 @@ struct EnvBox {
       b->action_space = b->impl->action_space();
       b->observation_c = b->observation_space.to_c();
       b->action_c = b->action_space.to_c();
-      b->c = {desc,           b.get(), &destroy, &observation_space_c, &action_space_c, &reset,
-              &step,          &episode_metrics, &get_extension};
+      b->c = {desc,   b.get(), &destroy,         &observation_space_c, &action_space_c,
+              &reset, &step,   &episode_metrics, &get_extension};
       *out = &b->c;
       b.release();
     });
@@ -429,7 +428,8 @@ struct AgentBox {
     auto& b = of(agent);
     return guard(err, [&] {
       if (b.phase != Phase::Idle)
-        throw Error(RL_STATUS_CALL_ORDER, "begin_episode inside an episode; call end_episode first");
+        throw Error(RL_STATUS_CALL_ORDER,
+                    "begin_episode inside an episode; call end_episode first");
       b.impl->begin_episode(training != 0);
       b.training = training != 0;
       b.phase = Phase::InEpisode;
@@ -494,7 +494,8 @@ struct AgentBox {
   static rl_status_t end_episode(const rl_agent_t* agent, uint32_t reason, rl_error_t* err) {
     auto& b = of(agent);
     return guard(err, [&] {
-      if (b.phase == Phase::Idle) throw Error(RL_STATUS_CALL_ORDER, "end_episode outside an episode");
+      if (b.phase == Phase::Idle)
+        throw Error(RL_STATUS_CALL_ORDER, "end_episode outside an episode");
       if (reason > RL_EPISODE_ABORTED) throw invalid_argument("unknown episode end reason");
       b.phase = Phase::Idle;
       b.impl->end_episode(static_cast<rl_episode_end_t>(reason));
@@ -533,9 +534,8 @@ struct AgentBox {
     return g != RL_STATUS_OK ? g : status;
   }
   static rl_status_t value_states(const rl_agent_t* agent, uint64_t* count, rl_error_t* err) {
-    return guard(err, [&] {
-      *count = dynamic_cast<TabularValues&>(*of(agent).impl).state_values().size();
-    });
+    return guard(
+        err, [&] { *count = dynamic_cast<TabularValues&>(*of(agent).impl).state_values().size(); });
   }
   static rl_status_t values(const rl_agent_t* agent, double* out, size_t length, rl_error_t* err) {
     return guard(err, [&] {
@@ -583,8 +583,8 @@ struct AgentBox {
       b->action_space = Space::from_c(*action_space);
       b->impl = std::make_unique<T>(Params(params), b->observation_space, b->action_space,
                                     Host(host), seed);
-      b->c = {desc, b.get(), &destroy, &begin_episode, &act, &observe, &end_episode,
-              &get_extension};
+      b->c = {desc, b.get(),  &destroy,     &begin_episode,
+              &act, &observe, &end_episode, &get_extension};
       *out = &b->c;
       b.release();
     });
@@ -652,8 +652,8 @@ struct Factory {
     return nullptr;
   }
   static rl_status_t create_env_c(const rl_plugin_factory_t* f, const char* id,
-                                  const rl_params_t* params, const rl_host_t* host,
-                                  rl_env_t** out, rl_error_t* err) {
+                                  const rl_params_t* params, const rl_host_t* host, rl_env_t** out,
+                                  rl_error_t* err) {
     const PluginRecord* r = find(f, id, RL_PLUGIN_ENVIRONMENT, err);
     if (r == nullptr) return RL_STATUS_INVALID_ARGUMENT;
     return r->create_env(r->descriptor, params, host, out, err);
@@ -670,25 +670,25 @@ struct Factory {
 
 template <size_t N>
 constexpr Factory make_factory(const PluginRecord (&records)[N]) {
-  return {{&Factory::count_c, &Factory::descriptor_c, &Factory::create_env_c,
-           &Factory::create_agent_c},
-          records,
-          static_cast<uint32_t>(N)};
+  return {
+      {&Factory::count_c, &Factory::descriptor_c, &Factory::create_env_c, &Factory::create_agent_c},
+      records,
+      static_cast<uint32_t>(N)};
 }
 
 }  // namespace rl::sdk
 
 // Exports the library's one symbol, `rl_plugin_entry`, listing its plugins:
 //   RL_SDK_EXPORT(rl::sdk::env_plugin<A>(&kA), rl::sdk::agent_plugin<B>(&kB))
-#define RL_SDK_EXPORT(...)                                                          \
-  namespace {                                                                       \
-  constexpr ::rl::sdk::PluginRecord rl_sdk_records[] = {__VA_ARGS__};               \
+#define RL_SDK_EXPORT(...)                                                               \
+  namespace {                                                                            \
+  constexpr ::rl::sdk::PluginRecord rl_sdk_records[] = {__VA_ARGS__};                    \
   constexpr ::rl::sdk::Factory rl_sdk_factory = ::rl::sdk::make_factory(rl_sdk_records); \
-  const void* rl_sdk_get_factory(const char* id) {                                  \
-    return (id != nullptr && std::strcmp(id, RL_PLUGIN_FACTORY_ID) == 0)            \
-               ? static_cast<const void*>(&rl_sdk_factory.c)                        \
-               : nullptr;                                                           \
-  }                                                                                 \
-  }                                                                                 \
-  extern "C" RL_EXPORT const rl_plugin_entry_t rl_plugin_entry = {RL_ABI_VERSION_INIT, \
+  const void* rl_sdk_get_factory(const char* id) {                                       \
+    return (id != nullptr && std::strcmp(id, RL_PLUGIN_FACTORY_ID) == 0)                 \
+               ? static_cast<const void*>(&rl_sdk_factory.c)                             \
+               : nullptr;                                                                \
+  }                                                                                      \
+  }                                                                                      \
+  extern "C" RL_EXPORT const rl_plugin_entry_t rl_plugin_entry = {RL_ABI_VERSION_INIT,   \
                                                                   &rl_sdk_get_factory};

@@ -2,10 +2,10 @@
 #pragma once
 
 #include <rl/plugin.h>
-#include <rl/sdk/error.hpp>
-#include <rl/sdk/random.hpp>
 
 #include <cstdint>
+#include <rl/sdk/error.hpp>
+#include <rl/sdk/random.hpp>
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -83,9 +83,10 @@ class ByteReader {
   void vector(std::vector<T>& values, int64_t expected_size = -1) {
     const auto n = pod<uint64_t>();
     if (expected_size >= 0 && n != static_cast<uint64_t>(expected_size))
-      throw Error(RL_STATUS_INVALID_ARGUMENT,
-                  "checkpoint: saved with " + std::to_string(n) + " elements where this instance has " +
-                      std::to_string(expected_size) + " (different parameters?)");
+      throw Error(RL_STATUS_INVALID_ARGUMENT, "checkpoint: saved with " + std::to_string(n) +
+                                                  " elements where this instance has " +
+                                                  std::to_string(expected_size) +
+                                                  " (different parameters?)");
     if (n > (uint64_t{1} << 40)) throw Error(RL_STATUS_IO, "checkpoint: corrupt length");
     values.resize(n);
     bytes(values.data(), n * sizeof(T));

@@ -2,11 +2,11 @@
 #pragma once
 
 #include <rl/plugin.h>
-#include <rl/sdk/error.hpp>
 
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <rl/sdk/error.hpp>
 #include <span>
 #include <string>
 #include <vector>
@@ -51,7 +51,8 @@ class Space {
   // Copies a C description (for agents, which receive their spaces).
   static Space from_c(const rl_space_t& c) {
     if (c.kind == RL_SPACE_DISCRETE) return discrete(c.n);
-    if (c.kind != RL_SPACE_BOX) throw invalid_argument("unknown space kind " + std::to_string(c.kind));
+    if (c.kind != RL_SPACE_BOX)
+      throw invalid_argument("unknown space kind " + std::to_string(c.kind));
     std::vector<uint64_t> shape(c.shape, c.shape + c.rank);
     return box(shape, std::vector<double>(c.low, c.low + c.size),
                std::vector<double>(c.high, c.high + c.size));

@@ -37,8 +37,8 @@ struct Disturbance {
 
 // Axle forces and slip angles at one state (for tests and plots).
 struct TyreForces {
-  double alpha_1, alpha_2;  // rad
-  double f_y1, f_y2;        // N
+  double alpha_1, alpha_2;        // rad
+  double f_y1, f_y2;              // N
   double friction_1, friction_2;  // mu' F_Z, N
 };
 
@@ -61,8 +61,7 @@ class BicycleModel {
   State derivative(const State& x, const Held& h) const;
 
   // One step of length dt: `substeps` classical RK4 steps.
-  State step(const State& x, const Input& in, const Disturbance& d, double dt,
-             int substeps) const;
+  State step(const State& x, const Input& in, const Disturbance& d, double dt, int substeps) const;
 
   TyreForces tyre_forces(const State& x, const Input& in) const;
 

@@ -7,9 +7,8 @@
 //   z_{k+1} - z_ss ~= A_d (z_k - z_ss) + B_d (w_k - w_ss)  (sampled every dt)
 #pragma once
 
-#include <vehicle/steady_state.hpp>
-
 #include <Eigen/Core>
+#include <vehicle/steady_state.hpp>
 
 namespace rl::vehicle {
 

@@ -21,10 +21,10 @@
 // space) RL_EXT_AGENT_TABULAR_VALUES when the agent has them.
 #pragma once
 
-#include <rl/isolation/limits.hpp>
 #include <rl/plugin.h>
 
 #include <memory>
+#include <rl/isolation/limits.hpp>
 #include <string>
 #include <vector>
 
@@ -33,7 +33,7 @@ namespace rl::isolation {
 struct AgentSpec {
   std::string plugin_path;  // the .so file
   std::string agent_id;
-  rl_params_t params{};     // borrowed for spawn()
+  rl_params_t params{};  // borrowed for spawn()
   rl_space_t observation_space{};
   rl_space_t action_space{};
   uint64_t seed = 0;

@@ -2,7 +2,6 @@
 #pragma once
 
 #include <rl/sdk/space.hpp>
-
 #include <span>
 #include <vector>
 

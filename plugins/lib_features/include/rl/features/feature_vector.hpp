@@ -3,7 +3,6 @@
 #pragma once
 
 #include <Eigen/Dense>
-
 #include <cstddef>
 #include <cstdint>
 #include <span>

@@ -3,7 +3,6 @@
 #pragma once
 
 #include <rl/features/feature_vector.hpp>
-
 #include <vector>
 
 namespace rl::features {

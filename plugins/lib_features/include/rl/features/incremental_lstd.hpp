@@ -13,8 +13,8 @@ class IncrementalLSTD {
   IncrementalLSTD(size_t d, double epsilon);
 
   // One transition, counted `weight` times (see BatchLSTD::add).
-  void update(const Eigen::VectorXd& x, double reward, const Eigen::VectorXd& x_next,
-              bool terminal, double gamma, double weight = 1.0);
+  void update(const Eigen::VectorXd& x, double reward, const Eigen::VectorXd& x_next, bool terminal,
+              double gamma, double weight = 1.0);
 
   const Eigen::VectorXd& w() const { return w_; }
   const Eigen::MatrixXd& A_inverse() const { return A_inv_; }

@@ -6,7 +6,6 @@
 
 #include <rl/features/feature_vector.hpp>
 #include <rl/sdk/random.hpp>
-
 #include <vector>
 
 namespace rl::features {

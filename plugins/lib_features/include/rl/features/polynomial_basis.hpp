@@ -3,7 +3,6 @@
 
 #include <rl/features/box_normalizer.hpp>
 #include <rl/features/feature_vector.hpp>
-
 #include <vector>
 
 namespace rl::features {

@@ -3,7 +3,6 @@
 #pragma once
 
 #include <rl/features/feature_vector.hpp>
-
 #include <vector>
 
 namespace rl::features {
@@ -15,8 +14,7 @@ class SemiGradientTD0 {
   double v(const FeatureVector& x) const { return x.dot(w_); }
   // One transition S → S' with reward R; `x_next` is ignored when S' is
   // terminal (v̂(terminal) = 0). Returns the TD error δ.
-  double update(const FeatureVector& x, double reward, const FeatureVector& x_next,
-                bool terminal);
+  double update(const FeatureVector& x, double reward, const FeatureVector& x_next, bool terminal);
 
   std::vector<double>& weights() { return w_; }
   const std::vector<double>& weights() const { return w_; }

@@ -3,10 +3,9 @@
 // asymmetric displacements, optionally hashed into a fixed memory.
 #pragma once
 
+#include <cstdint>
 #include <rl/features/box_normalizer.hpp>
 #include <rl/features/feature_vector.hpp>
-
-#include <cstdint>
 #include <vector>
 
 namespace rl::features {

@@ -1,10 +1,9 @@
 // rl/nn/adam.hpp — the Adam optimiser (Kingma & Ba 2015, Algorithm 1).
 #pragma once
 
+#include <cstdint>
 #include <rl/nn/types.hpp>
 #include <rl/sdk/serialize.hpp>
-
-#include <cstdint>
 
 namespace rl::nn {
 

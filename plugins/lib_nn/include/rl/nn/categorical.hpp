@@ -3,11 +3,10 @@
 // Every function works column-wise on a batch (actions × n).
 #pragma once
 
-#include <rl/nn/types.hpp>
-#include <rl/sdk/random.hpp>
-
 #include <cmath>
 #include <cstdint>
+#include <rl/nn/types.hpp>
+#include <rl/sdk/random.hpp>
 #include <span>
 
 namespace rl::nn::categorical {

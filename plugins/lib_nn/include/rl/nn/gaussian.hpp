@@ -7,11 +7,10 @@
 // (`d_log_std.rowwise().sum()`). Every function works column-wise on a batch.
 #pragma once
 
-#include <rl/nn/types.hpp>
-#include <rl/sdk/random.hpp>
-
 #include <cmath>
 #include <numbers>
+#include <rl/nn/types.hpp>
+#include <rl/sdk/random.hpp>
 
 namespace rl::nn::gaussian {
 
@@ -61,8 +60,7 @@ void entropy(const MatrixIn<T>& log_std, RowVectorOut<T> out) {
 
 // a = low + (tanh u + 1)(high − low)/2: the tanh-squashed action in the box.
 template <class T>
-void squash(const MatrixIn<T>& u, const VectorIn<T>& low, const VectorIn<T>& high,
-            MatrixOut<T> a) {
+void squash(const MatrixIn<T>& u, const VectorIn<T>& low, const VectorIn<T>& high, MatrixOut<T> a) {
   for (Index j = 0; j < u.cols(); ++j)
     for (Index i = 0; i < u.rows(); ++i)
       a(i, j) = low(i) + (std::tanh(u(i, j)) + T(1)) * T(0.5) * (high(i) - low(i));
@@ -95,8 +93,7 @@ void squash_log_det_gradient(const MatrixIn<T>& u, MatrixOut<T> grad) {
 // a = min(max(u, low), high): the clipped action (u's log-density is used as is).
 template <class T>
 void clip(const MatrixIn<T>& u, const VectorIn<T>& low, const VectorIn<T>& high, MatrixOut<T> a) {
-  for (Index j = 0; j < u.cols(); ++j)
-    a.col(j) = u.col(j).cwiseMax(low).cwiseMin(high);
+  for (Index j = 0; j < u.cols(); ++j) a.col(j) = u.col(j).cwiseMax(low).cwiseMin(high);
 }
 
 }  // namespace rl::nn::gaussian

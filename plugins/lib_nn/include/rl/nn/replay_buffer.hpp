@@ -6,7 +6,6 @@
 #include <rl/nn/types.hpp>
 #include <rl/sdk/random.hpp>
 #include <rl/sdk/serialize.hpp>
-
 #include <span>
 
 namespace rl::nn {

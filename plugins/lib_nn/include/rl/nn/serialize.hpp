@@ -4,7 +4,6 @@
 #include <rl/nn/types.hpp>
 #include <rl/sdk/error.hpp>
 #include <rl/sdk/serialize.hpp>
-
 #include <string>
 
 namespace rl::nn {

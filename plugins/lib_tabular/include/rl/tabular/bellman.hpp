@@ -1,11 +1,10 @@
 // Bellman backups over a known model p(s', r | s, a), for dynamic programming.
 #pragma once
 
-#include <rl/sdk.hpp>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <rl/sdk.hpp>
 #include <vector>
 
 namespace rl::tabular {
@@ -19,8 +18,8 @@ void validate_model(const char* agent, const Mdp& mdp);
 
 // q(s, a) = Σ_{s', r} p(s', r | s, a) [r + γ v(s')]   (S&B eq. 4.6),
 // with no bootstrap from an outcome that ends the episode (v(terminal) = 0).
-inline double expected_return(const Mdp& mdp, const std::vector<double>& v, uint64_t s,
-                              uint64_t a, double gamma) {
+inline double expected_return(const Mdp& mdp, const std::vector<double>& v, uint64_t s, uint64_t a,
+                              double gamma) {
   double q = 0.0;
   for (const rl_model_outcome_t& o : mdp.at(s, a))
     q += o.probability * (o.reward + (o.terminal ? 0.0 : gamma * v[o.next_state]));

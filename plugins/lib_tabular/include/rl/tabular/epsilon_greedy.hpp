@@ -3,10 +3,9 @@
 // It is ε-soft, so it serves on-policy Monte Carlo control as well as TD.
 #pragma once
 
+#include <cstdint>
 #include <rl/sdk/random.hpp>
 #include <rl/tabular/q_table.hpp>
-
-#include <cstdint>
 
 namespace rl::tabular {
 

@@ -1,9 +1,8 @@
 // Tabular agents need discrete observations (states) and discrete actions.
 #pragma once
 
-#include <rl/sdk.hpp>
-
 #include <cstdint>
+#include <rl/sdk.hpp>
 #include <span>
 #include <string>
 
