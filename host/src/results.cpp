@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <rl/host/errors.hpp>
 #include <rl/host/results.hpp>
+#include <rl/host/version.hpp>
 #include <sstream>
 
 namespace fs = std::filesystem;
@@ -115,6 +116,10 @@ std::string summary_json(const Scenario& s, const RunResult& r,
   }
   j["expect"] = expect;
   j["passed"] = passed;
+  j["host_version"] = kVersion;
+  j["abi_version"] = std::to_string(RL_ABI_VERSION_MAJOR) + "." +
+                     std::to_string(RL_ABI_VERSION_MINOR) + "." +
+                     std::to_string(RL_ABI_VERSION_PATCH);
   return j.dump(2) + "\n";
 }
 
