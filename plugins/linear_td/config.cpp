@@ -80,7 +80,10 @@ Config parse_config(const sdk::Params& params, const sdk::Host& host) {
   if (schedule != "constant" && schedule != "linear" && schedule != "exponential")
     throw sdk::invalid_argument("epsilon_schedule = '" + schedule +
                                 "'; allowed: \"constant\", \"linear\", \"exponential\"");
-  c.epsilon.kind = tabular::parse_epsilon_schedule(schedule);
+  c.epsilon.kind = schedule == "linear"        ? EpsilonScheduleKind::Linear
+                   : schedule == "exponential" ? EpsilonScheduleKind::Exponential
+                                               : EpsilonScheduleKind::Constant;
+  c.epsilon.decay = 0.0;  // EpsilonSchedule no longer initialises its members
   if (c.epsilon.kind != EpsilonScheduleKind::Constant) {
     if (!params.has("epsilon_decay"))
       throw sdk::invalid_argument("linear_td: epsilon_schedule = '" + schedule +
