@@ -5,7 +5,7 @@ pkg_check_modules(SECCOMP REQUIRED IMPORTED_TARGET libseccomp)
 # Decoding and checking what crosses the boundary (also used by the fuzz target).
 add_library(rl_isolation_wire STATIC src/wire.cpp)
 target_include_directories(rl_isolation_wire PUBLIC include PRIVATE src)
-target_link_libraries(rl_isolation_wire PUBLIC rl::plugin_api)
+target_link_libraries(rl_isolation_wire PUBLIC rl::plugin_api rl::host_calls)
 
 # The host side: the worker process, the IsolatedAgent proxy, and the host's
 # agent source for isolated agents (rlhost run --isolate, rlhost grade).

@@ -1,6 +1,8 @@
 #include <rl/host/errors.hpp>
 #include <rl/host/handles.hpp>
 #include <rl/host/status.hpp>
+#include <rl/host/validate.hpp>
+#include <type_traits>
 
 namespace rl::host {
 
@@ -8,6 +10,18 @@ namespace {
 std::string who(const PluginRef& ref) {
   return std::string(kind_name(ref.descriptor->kind)) + " '" + ref.descriptor->id + "' (" +
          ref.library->path() + ")";
+}
+// Refuses an instance with a NULL member (destroying it when it can).
+template <class T>
+void check_instance(const PluginRef& ref, T* instance) {
+  validate::Problems problems;
+  if constexpr (std::is_same_v<T, rl_env_t>)
+    validate::env(*instance, validate::who(ref.descriptor), problems);
+  else
+    validate::agent(*instance, validate::who(ref.descriptor), problems);
+  if (problems.empty()) return;
+  if (instance->destroy != nullptr) instance->destroy(instance);
+  throw_problems(ref.library->path(), problems);
 }
 }  // namespace
 
@@ -18,6 +32,7 @@ EnvHandle create_env(const PluginRef& ref, const ParamSet& params, const HostSer
   require_ok(f->create_env(f, ref.descriptor->id, params.c(), host.c(), &env, &err), err, who(ref),
              "create");
   if (env == nullptr) throw PluginError(who(ref) + ": create returned no instance");
+  check_instance(ref, env);
   return EnvHandle(env);
 }
 
@@ -30,6 +45,7 @@ AgentHandle create_agent(const PluginRef& ref, const ParamSet& params, const rl_
       f->create_agent(f, ref.descriptor->id, params.c(), &obs, &act, host.c(), seed, &agent, &err),
       err, who(ref), "create");
   if (agent == nullptr) throw PluginError(who(ref) + ": create returned no instance");
+  check_instance(ref, agent);
   return AgentHandle(agent);
 }
 

@@ -96,7 +96,8 @@ std::string allowed_text(const rl_param_spec_t& spec) {
   }
   const bool lo = spec.flags & RL_PARAM_HAS_MIN, hi = spec.flags & RL_PARAM_HAS_MAX;
   if (!lo && !hi) return "any";
-  if (lo && hi) return "[" + rl::sdk::format_number(spec.min) + ", " + rl::sdk::format_number(spec.max) + "]";
+  if (lo && hi)
+    return "[" + rl::sdk::format_number(spec.min) + ", " + rl::sdk::format_number(spec.max) + "]";
   if (lo) return ">= " + rl::sdk::format_number(spec.min);
   return "<= " + rl::sdk::format_number(spec.max);
 }
@@ -160,6 +161,17 @@ toml::table parse_default(const rl_plugin_descriptor_t& d, const rl_param_spec_t
   } catch (const toml::parse_error& e) {
     throw PluginError(std::string("plugin '") + d.id + "' declares a default for '" + spec.name +
                       "' that is not a TOML value: " + spec.default_value);
+  }
+}
+
+std::string check_default(const rl_plugin_descriptor_t& d, const rl_param_spec_t& spec) {
+  (void)d;
+  try {
+    toml::table t = toml::parse(std::string("v = ") + spec.default_value);
+    const std::string why = check_value(spec, *t.get("v"));
+    return why;
+  } catch (const toml::parse_error&) {
+    return "is not a TOML value";
   }
 }
 

@@ -1,9 +1,10 @@
-#include <rl/host/errors.hpp>
-#include <rl/host/plugin_library.hpp>
-
 #include <dlfcn.h>
 
 #include <cstring>
+#include <rl/host/errors.hpp>
+#include <rl/host/params.hpp>
+#include <rl/host/plugin_library.hpp>
+#include <rl/host/validate.hpp>
 
 namespace rl::host {
 
@@ -13,10 +14,52 @@ std::string version_string(const rl_version_t& v) {
 
 const char* kind_name(uint32_t kind) {
   switch (kind) {
-    case RL_PLUGIN_ENVIRONMENT: return "environment";
-    case RL_PLUGIN_AGENT: return "agent";
-    default: return "unknown";
+    case RL_PLUGIN_ENVIRONMENT:
+      return "environment";
+    case RL_PLUGIN_AGENT:
+      return "agent";
+    default:
+      return "unknown";
   }
+}
+
+void throw_problems(const std::string& path, const validate::Problems& problems) {
+  if (problems.empty()) return;
+  std::string msg = "plugin '" + path + "': " + problems.front();
+  for (size_t i = 1; i < problems.size(); ++i) msg += "\n  plugin '" + path + "': " + problems[i];
+  throw PluginError(msg);
+}
+
+const rl_plugin_factory_t* validated_factory(const rl_plugin_entry_t& entry,
+                                             const std::string& path) {
+  validate::Problems problems;
+  validate::entry(entry, problems);
+  throw_problems(path, problems);
+  const auto* f = static_cast<const rl_plugin_factory_t*>(entry.get_factory(RL_PLUGIN_FACTORY_ID));
+  if (f == nullptr)
+    throw PluginError("plugin '" + path + "' offers no factory '" RL_PLUGIN_FACTORY_ID "'");
+  validate::factory(*f, problems);
+  throw_problems(path, problems);
+  return f;
+}
+
+std::vector<const rl_plugin_descriptor_t*> validated_descriptors(const rl_plugin_factory_t& f,
+                                                                 const std::string& path) {
+  std::vector<const rl_plugin_descriptor_t*> out;
+  validate::Problems problems;
+  const uint32_t n = f.count(&f);
+  for (uint32_t i = 0; i < n; ++i) {
+    const rl_plugin_descriptor_t* d = f.descriptor(&f, i);
+    if (d == nullptr) {
+      problems.push_back("rl_plugin_factory_t.descriptor(" + std::to_string(i) +
+                         ") is NULL (count is " + std::to_string(n) + ")");
+      continue;
+    }
+    validate::descriptor(*d, &check_default, problems);
+    out.push_back(d);
+  }
+  throw_problems(path, problems);
+  return out;
 }
 
 std::shared_ptr<PluginLibrary> PluginLibrary::open(const std::string& path) {
@@ -30,29 +73,16 @@ std::shared_ptr<PluginLibrary> PluginLibrary::open(const std::string& path) {
   }
   lib->entry_ = static_cast<const rl_plugin_entry_t*>(dlsym(lib->handle_, RL_PLUGIN_ENTRY_SYMBOL));
   if (lib->entry_ == nullptr)
-    throw PluginError("plugin '" + path + "' has no entry symbol '" RL_PLUGIN_ENTRY_SYMBOL
+    throw PluginError("plugin '" + path +
+                      "' has no entry symbol '" RL_PLUGIN_ENTRY_SYMBOL
                       "' (is it an rlhost plugin built with RL_SDK_EXPORT or RL_EXPORT?)");
   const rl_version_t v = lib->entry_->abi_version;
   if (v.major != RL_ABI_VERSION_MAJOR)
     throw PluginError("plugin '" + path + "' was built for ABI " + version_string(v) +
-                      "; this host speaks ABI " +
-                      version_string(rl_version_t RL_ABI_VERSION_INIT) +
+                      "; this host speaks ABI " + version_string(rl_version_t RL_ABI_VERSION_INIT) +
                       " (the major versions must match: rebuild the plugin against this SDK)");
-  if (lib->entry_->get_factory == nullptr)
-    throw PluginError("plugin '" + path + "': the entry's get_factory is NULL");
-  lib->factory_ =
-      static_cast<const rl_plugin_factory_t*>(lib->entry_->get_factory(RL_PLUGIN_FACTORY_ID));
-  if (lib->factory_ == nullptr || lib->factory_->count == nullptr ||
-      lib->factory_->descriptor == nullptr)
-    throw PluginError("plugin '" + path + "' offers no factory '" RL_PLUGIN_FACTORY_ID "'");
-  const uint32_t n = lib->factory_->count(lib->factory_);
-  for (uint32_t i = 0; i < n; ++i) {
-    const rl_plugin_descriptor_t* d = lib->factory_->descriptor(lib->factory_, i);
-    if (d == nullptr || d->id == nullptr || d->id[0] == '\0')
-      throw PluginError("plugin '" + path + "': descriptor " + std::to_string(i) +
-                        " is missing or has no id");
-    lib->descriptors_.push_back(d);
-  }
+  lib->factory_ = validated_factory(*lib->entry_, path);
+  lib->descriptors_ = validated_descriptors(*lib->factory_, path);
   return lib;
 }
 

@@ -1,6 +1,7 @@
 #include <cstring>
 #include <rl/host/errors.hpp>
 #include <rl/host/status.hpp>
+#include <rl/host/validate.hpp>
 
 namespace rl::host {
 
@@ -28,6 +29,9 @@ void throw_status(rl_status_t status, const rl_error_t& err, const std::string& 
                   const char* what) {
   std::string msg(err.message, strnlen(err.message, sizeof err.message));
   if (msg.empty()) msg = "(no message)";
+  if (!validate::known_status(status))  // the ABI: an unknown status means internal
+    throw PluginError(who + ": " + what + " failed (internal; " +
+                      validate::unknown_status_note(status) + "): " + msg);
   throw PluginError(who + ": " + what + " failed (" + status_name(status) + "): " + msg);
 }
 

@@ -1,7 +1,9 @@
 #include <algorithm>
 #include <filesystem>
 #include <rl/host/errors.hpp>
+#include <rl/host/params.hpp>
 #include <rl/host/plugin_library.hpp>
+#include <rl/host/validate.hpp>
 #include <rl/isolation/isolated_source.hpp>
 #include <system_error>
 
@@ -137,6 +139,12 @@ void IsolatedAgents::set_descriptor(const DescriptorInfo& d) {
   descriptor_ = {chosen_.abi_version,     chosen_.id.c_str(), chosen_.name.c_str(),
                  chosen_.version.c_str(), chosen_.kind,       chosen_.description.c_str(),
                  specs_.data(),           specs_.size()};
+  // The worker validated what it could without a TOML reader; the host's
+  // validator sees the whole descriptor (the defaults too) on this copy.
+  host::validate::Problems problems;
+  host::validate::descriptor(descriptor_, &host::check_default, problems);
+  if (!problems.empty())
+    throw host::PluginError(host::validate::join(problems) + " (" + file_ + ")");
 }
 
 host::AgentHandle IsolatedAgents::create(const host::ParamSet& params, const rl_space_t& obs,

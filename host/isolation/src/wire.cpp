@@ -1,11 +1,13 @@
 #include "wire.hpp"
 
-#include <cerrno>
-#include <cmath>
-#include <ctime>
 #include <poll.h>
 #include <sys/socket.h>
 #include <unistd.h>
+
+#include <cerrno>
+#include <cmath>
+#include <ctime>
+#include <rl/host/validate.hpp>
 
 namespace rl::isolation::wire {
 
@@ -19,9 +21,15 @@ void encode_params(Encoder& e, const rl_params_t& params) {
     e.u32(v.type);
     switch (v.type) {
       case RL_PARAM_BOOL:
-      case RL_PARAM_INT: e.pod(v.integer); break;
-      case RL_PARAM_REAL: e.f64(v.real); break;
-      case RL_PARAM_STRING: e.str(v.string.ptr, v.string.len); break;
+      case RL_PARAM_INT:
+        e.pod(v.integer);
+        break;
+      case RL_PARAM_REAL:
+        e.f64(v.real);
+        break;
+      case RL_PARAM_STRING:
+        e.str(v.string.ptr, v.string.len);
+        break;
       case RL_PARAM_INT_LIST:
         e.u32(static_cast<uint32_t>(v.count));
         for (size_t k = 0; k < v.count; ++k) e.pod(v.ints[k]);
@@ -35,8 +43,9 @@ void encode_params(Encoder& e, const rl_params_t& params) {
         e.u32(static_cast<uint32_t>(v.count));
         for (size_t k = 0; k < v.count; ++k) e.str(v.strings[k].ptr, v.strings[k].len);
         break;
-      default: throw std::invalid_argument("parameter '" + std::string(v.name ? v.name : "?") +
-                                           "' has unknown type " + std::to_string(v.type));
+      default:
+        throw std::invalid_argument("parameter '" + std::string(v.name ? v.name : "?") +
+                                    "' has unknown type " + std::to_string(v.type));
     }
   }
 }
@@ -57,9 +66,15 @@ void decode_params(const std::vector<uint8_t>& bytes, ParamsStorage& s) {
     v.type = d.u32();
     switch (v.type) {
       case RL_PARAM_BOOL:
-      case RL_PARAM_INT: v.integer = d.pod<int64_t>(); break;
-      case RL_PARAM_REAL: v.real = d.f64(); break;
-      case RL_PARAM_STRING: s.strings[i] = d.str(); break;
+      case RL_PARAM_INT:
+        v.integer = d.pod<int64_t>();
+        break;
+      case RL_PARAM_REAL:
+        v.real = d.f64();
+        break;
+      case RL_PARAM_STRING:
+        s.strings[i] = d.str();
+        break;
       case RL_PARAM_INT_LIST: {
         const uint32_t c = d.count();
         for (uint32_t k = 0; k < c; ++k) s.ints[i].push_back(d.pod<int64_t>());
@@ -79,7 +94,8 @@ void decode_params(const std::vector<uint8_t>& bytes, ParamsStorage& s) {
         v.count = c;
         break;
       }
-      default: throw DecodeError("unknown parameter type");
+      default:
+        throw DecodeError("unknown parameter type");
     }
   }
   d.expect_done();
@@ -101,16 +117,20 @@ void decode_params(const std::vector<uint8_t>& bytes, ParamsStorage& s) {
 void check_space(const rl_space_t& s, const char* what) {
   const std::string w(what);
   if (s.kind == RL_SPACE_DISCRETE) {
-    if (s.n == 0 || s.size != 1) throw std::invalid_argument(w + ": a discrete space needs n >= 1 and size 1");
+    if (s.n == 0 || s.size != 1)
+      throw std::invalid_argument(w + ": a discrete space needs n >= 1 and size 1");
     return;
   }
-  if (s.kind != RL_SPACE_BOX) throw std::invalid_argument(w + ": unknown space kind " + std::to_string(s.kind));
-  if (s.rank == 0 || s.rank > RL_SPACE_MAX_RANK) throw std::invalid_argument(w + ": box rank must be 1 to 4");
+  if (s.kind != RL_SPACE_BOX)
+    throw std::invalid_argument(w + ": unknown space kind " + std::to_string(s.kind));
+  if (s.rank == 0 || s.rank > RL_SPACE_MAX_RANK)
+    throw std::invalid_argument(w + ": box rank must be 1 to 4");
   uint64_t size = 1;
   for (uint32_t i = 0; i < s.rank; ++i) size *= s.shape[i];
   if (size == 0 || size != s.size || size > (1u << 24))
     throw std::invalid_argument(w + ": box size must be the product of its shape (1 to 2^24)");
-  if (s.low == nullptr || s.high == nullptr) throw std::invalid_argument(w + ": box without bounds");
+  if (s.low == nullptr || s.high == nullptr)
+    throw std::invalid_argument(w + ": box without bounds");
 }
 
 void encode_space(Encoder& e, const rl_space_t& s) {
@@ -197,14 +217,17 @@ std::string check_outcomes(std::span<const rl_model_outcome_t> outcomes, uint64_
     const std::string which = "outcome " + std::to_string(i) + ": ";
     if (!std::isfinite(o.probability) || o.probability < 0 || o.probability > 1)
       return which + "probability " + std::to_string(o.probability) + " is not in [0, 1]";
-    if (!std::isfinite(o.reward)) return which + "reward " + std::to_string(o.reward) + " is not finite";
+    if (!std::isfinite(o.reward))
+      return which + "reward " + std::to_string(o.reward) + " is not finite";
     if (o.next_state >= states)
       return which + "next state " + std::to_string(o.next_state) + " is not below the " +
              std::to_string(states) + " states";
-    if (o.terminal > 1) return which + "terminal flag " + std::to_string(o.terminal) + " is not 0 or 1";
+    if (o.terminal > 1)
+      return which + "terminal flag " + std::to_string(o.terminal) + " is not 0 or 1";
     sum += o.probability;
   }
-  if (std::fabs(sum - 1) > RL_MODEL_PROBABILITY_TOLERANCE) return "the probabilities sum to " + std::to_string(sum) + ", not 1";
+  if (std::fabs(sum - 1) > RL_MODEL_PROBABILITY_TOLERANCE)
+    return "the probabilities sum to " + std::to_string(sum) + ", not 1";
   return {};
 }
 
@@ -237,29 +260,31 @@ EnvModel decode_env_model(const uint8_t* data, size_t size) {
   if (m.states > left || m.actions > left / m.states ||
       m.states * m.actions > left / (kModelPairBytes + kModelOutcomeBytes))
     throw DecodeError("a model of " + std::to_string(m.states) + " states and " +
-                      std::to_string(m.actions) + " actions does not fit in " + std::to_string(size) +
-                      " bytes");
+                      std::to_string(m.actions) + " actions does not fit in " +
+                      std::to_string(size) + " bytes");
   const uint64_t pairs = m.states * m.actions;
   m.begin.reserve(pairs + 1);
   m.begin.push_back(0);
   for (uint64_t i = 0; i < pairs; ++i) {
     const uint32_t n = d.u32();
-    if (n == 0 || n > left / kModelOutcomeBytes) throw DecodeError("bad outcome count " + std::to_string(n));
+    if (n == 0 || n > left / kModelOutcomeBytes)
+      throw DecodeError("bad outcome count " + std::to_string(n));
     for (uint32_t k = 0; k < n; ++k) {
       rl_model_outcome_t o{};
       o.probability = d.f64();
       o.next_state = d.u64();
       o.reward = d.f64();
       const uint32_t terminal = d.u32();
-      if (terminal > 1) throw DecodeError("terminal flag " + std::to_string(terminal) + " is not 0 or 1");
+      if (terminal > 1)
+        throw DecodeError("terminal flag " + std::to_string(terminal) + " is not 0 or 1");
       o.terminal = static_cast<uint8_t>(terminal);
       m.outcomes.push_back(o);
     }
     m.begin.push_back(m.outcomes.size());
     const std::string bad = check_outcomes(m.at(i / m.actions, i % m.actions), m.states);
     if (!bad.empty())
-      throw DecodeError("state " + std::to_string(i / m.actions) + ", action " + std::to_string(i % m.actions) +
-                        ": " + bad);
+      throw DecodeError("state " + std::to_string(i / m.actions) + ", action " +
+                        std::to_string(i % m.actions) + ": " + bad);
   }
   d.expect_done();
   return m;
@@ -350,6 +375,19 @@ Loaded decode_loaded(const uint8_t* data, size_t size) {
   return l;
 }
 
+namespace {
+// A status the ABI does not define is the plugin's error, not a breach of
+// the protocol: it means RL_STATUS_INTERNAL (plugin.h), and the message says
+// what came back.
+void note_unknown_status(uint32_t& status, std::string& message) {
+  if (host::validate::known_status(static_cast<rl_status_t>(status))) return;
+  message = host::validate::unknown_status_note(static_cast<int32_t>(status)) +
+            (message.empty() ? std::string() : ": " + message);
+  if (message.size() >= RL_ERROR_MESSAGE_CAPACITY) message.resize(RL_ERROR_MESSAGE_CAPACITY - 1);
+  status = RL_STATUS_INTERNAL;
+}
+}  // namespace
+
 std::vector<uint8_t> encode_created(const Created& c) {
   Encoder e;
   e.u32(c.status);
@@ -363,10 +401,11 @@ Created decode_created(const uint8_t* data, size_t size) {
   Decoder d(data, size);
   Created c;
   c.status = d.u32();
-  if (c.status > RL_STATUS_INTERNAL) throw DecodeError("unknown status " + std::to_string(c.status));
   c.message = d.str();
+  note_unknown_status(c.status, c.message);
   c.extensions = d.u32();
-  if (c.extensions > (kHasState | kHasMetrics | kHasValues)) throw DecodeError("unknown extension bits");
+  if (c.extensions > (kHasState | kHasMetrics | kHasValues))
+    throw DecodeError("unknown extension bits");
   const uint32_t asked = d.u32();
   if (asked > 1) throw DecodeError("bad flag");
   c.asked_for_model = asked == 1;
@@ -375,7 +414,9 @@ Created decode_created(const uint8_t* data, size_t size) {
 }
 
 namespace {
-void bytes_out(Encoder& e, const std::vector<uint8_t>& b) { e.str(reinterpret_cast<const char*>(b.data()), b.size()); }
+void bytes_out(Encoder& e, const std::vector<uint8_t>& b) {
+  e.str(reinterpret_cast<const char*>(b.data()), b.size());
+}
 std::vector<uint8_t> bytes_in(Decoder& d, uint32_t max) { return d.bytes(max); }
 }  // namespace
 
@@ -418,9 +459,9 @@ ExtReply decode_ext_reply(const uint8_t* data, size_t size) {
   Decoder d(data, size);
   ExtReply r;
   r.status = d.u32();
-  if (r.status > RL_STATUS_INTERNAL) throw DecodeError("unknown status " + std::to_string(r.status));
   r.message = d.str();
   if (r.message.size() >= RL_ERROR_MESSAGE_CAPACITY) throw DecodeError("error message too long");
+  note_unknown_status(r.status, r.message);
   const uint32_t n = d.count(kMaxMetrics);
   for (uint32_t i = 0; i < n; ++i) {
     std::string name = d.str();
@@ -431,7 +472,8 @@ ExtReply decode_ext_reply(const uint8_t* data, size_t size) {
   r.data = bytes_in(d, kMaxState);
   const uint32_t states = d.count(kMaxValues);
   for (uint32_t i = 0; i < states; ++i) r.values.push_back(d.f64());
-  if (d.count(kMaxValues) != states) throw DecodeError("as many greedy actions as values are needed");
+  if (d.count(kMaxValues) != states)
+    throw DecodeError("as many greedy actions as values are needed");
   for (uint32_t i = 0; i < states; ++i) r.greedy.push_back(d.pod<int64_t>());
   d.expect_done();
   return r;
@@ -534,13 +576,13 @@ Reply check_reply(const ReplyBytes& c, uint32_t expected_call) {
   if (c.call != expected_call)
     throw DecodeError("reply to call " + std::to_string(c.call) + " where call " +
                       std::to_string(expected_call) + " was expected");
-  if (c.status > RL_STATUS_INTERNAL) throw DecodeError("unknown status " + std::to_string(c.status));
   Reply r;
   r.status = c.status;
   if (r.status == RL_STATUS_OK) return r;
   const void* nul = std::memchr(c.message, '\0', sizeof c.message);
   if (nul == nullptr) throw DecodeError("error message not NUL-terminated");
   r.message.assign(c.message, static_cast<const char*>(nul));
+  note_unknown_status(r.status, r.message);
   return r;
 }
 
@@ -549,32 +591,38 @@ std::string check_action(const double* a, const rl_space_t& s) {
     const double x = a[0];
     if (!std::isfinite(x)) return "the action is " + std::to_string(x) + ", not a finite number";
     if (x < 0 || x >= static_cast<double>(s.n) || x != std::floor(x))
-      return "the action " + std::to_string(x) + " is not an integer in [0, " + std::to_string(s.n) + ")";
+      return "the action " + std::to_string(x) + " is not an integer in [0, " +
+             std::to_string(s.n) + ")";
     return {};
   }
   for (uint64_t i = 0; i < s.size; ++i) {
     if (!std::isfinite(a[i]))
-      return "action element " + std::to_string(i) + " is " + std::to_string(a[i]) + ", not a finite number";
+      return "action element " + std::to_string(i) + " is " + std::to_string(a[i]) +
+             ", not a finite number";
     if (a[i] < s.low[i] || a[i] > s.high[i])
-      return "action element " + std::to_string(i) + " = " + std::to_string(a[i]) + " lies outside [" +
-             std::to_string(s.low[i]) + ", " + std::to_string(s.high[i]) + "]";
+      return "action element " + std::to_string(i) + " = " + std::to_string(a[i]) +
+             " lies outside [" + std::to_string(s.low[i]) + ", " + std::to_string(s.high[i]) + "]";
   }
   return {};
 }
 
-std::string check_tabular_values(const std::vector<double>& values, const std::vector<int64_t>& greedy,
-                                 const rl_space_t& s) {
+std::string check_tabular_values(const std::vector<double>& values,
+                                 const std::vector<int64_t>& greedy, const rl_space_t& s) {
   if (values.size() != greedy.size())
-    return std::to_string(values.size()) + " values but " + std::to_string(greedy.size()) + " greedy actions";
+    return std::to_string(values.size()) + " values but " + std::to_string(greedy.size()) +
+           " greedy actions";
   if (values.size() > kMaxValues)
-    return std::to_string(values.size()) + " states, more than the " + std::to_string(kMaxValues) + " allowed";
+    return std::to_string(values.size()) + " states, more than the " + std::to_string(kMaxValues) +
+           " allowed";
   if (s.kind != RL_SPACE_DISCRETE) return "greedy actions need a discrete action space";
   for (size_t i = 0; i < values.size(); ++i) {
     if (!std::isfinite(values[i]))
-      return "the value of state " + std::to_string(i) + " is " + std::to_string(values[i]) + ", not a finite number";
+      return "the value of state " + std::to_string(i) + " is " + std::to_string(values[i]) +
+             ", not a finite number";
     if (greedy[i] < 0 || static_cast<uint64_t>(greedy[i]) >= s.n)
-      return "the greedy action of state " + std::to_string(i) + " is " + std::to_string(greedy[i]) +
-             ", outside the action space [0, " + std::to_string(s.n) + ")";
+      return "the greedy action of state " + std::to_string(i) + " is " +
+             std::to_string(greedy[i]) + ", outside the action space [0, " + std::to_string(s.n) +
+             ")";
   }
   return {};
 }

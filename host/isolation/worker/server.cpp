@@ -9,6 +9,8 @@
 #include <cstdio>
 #include <cstring>
 #include <rl/host/calls.hpp>
+#include <rl/host/validate.hpp>
+#include <string>
 
 #include "../src/futex.hpp"
 #include "worker.hpp"
@@ -49,17 +51,34 @@ wire::Loaded load(const rl_plugin_factory_t*& factory) {
                 std::to_string(RL_ABI_VERSION_MAJOR) + ".x";
     return l;
   }
-  factory = entry->get_factory == nullptr
-                ? nullptr
-                : static_cast<const rl_plugin_factory_t*>(entry->get_factory(RL_PLUGIN_FACTORY_ID));
+  // The host's validator (rl/host/validate.hpp), as the host's own loader
+  // uses it; the defaults of the schema are checked by the host on the copy
+  // this worker sends (it has no TOML reader).
+  rl::host::validate::Problems problems;
+  rl::host::validate::entry(*entry, problems);
+  if (!problems.empty()) {
+    l.message = rl::host::validate::join(problems);
+    return l;
+  }
+  factory = static_cast<const rl_plugin_factory_t*>(entry->get_factory(RL_PLUGIN_FACTORY_ID));
   if (factory == nullptr) {
     l.message = "the library offers no '" RL_PLUGIN_FACTORY_ID "' factory";
+    return l;
+  }
+  rl::host::validate::factory(*factory, problems);
+  if (!problems.empty()) {
+    l.message = rl::host::validate::join(problems);
     return l;
   }
   const uint32_t n = factory->count(factory);
   for (uint32_t i = 0; i < n; ++i) {
     const rl_plugin_descriptor_t* d = factory->descriptor(factory, i);
-    if (d == nullptr) continue;
+    if (d == nullptr) {
+      problems.push_back("rl_plugin_factory_t.descriptor(" + std::to_string(i) + ") is NULL");
+      continue;
+    }
+    rl::host::validate::descriptor(*d, nullptr, problems);
+    if (!problems.empty()) continue;
     DescriptorInfo di;
     di.abi_version = d->abi_version;
     di.id = or_empty(d->id);
@@ -83,6 +102,11 @@ wire::Loaded load(const rl_plugin_factory_t*& factory) {
       di.params.push_back(std::move(p));
     }
     l.descriptors.push_back(std::move(di));
+  }
+  if (!problems.empty()) {
+    l.message = rl::host::validate::join(problems);
+    l.descriptors.clear();
+    return l;
   }
   l.ok = true;
   return l;
@@ -277,6 +301,15 @@ void create_agent(wire::Config& config, const rl_plugin_factory_t* factory, Inst
   if (created.status == RL_STATUS_OK && in.agent == nullptr) {
     created.status = RL_STATUS_INTERNAL;
     std::snprintf(err.message, sizeof err.message, "create_agent returned OK and no agent");
+  }
+  if (created.status == RL_STATUS_OK) {
+    rl::host::validate::Problems problems;
+    rl::host::validate::agent(*in.agent, "agent '" + config.agent_id + "'", problems);
+    if (!problems.empty()) {  // refused: the worker ends without calling the agent again
+      created.status = RL_STATUS_INTERNAL;
+      std::snprintf(err.message, sizeof err.message, "%s",
+                    rl::host::validate::join(problems).c_str());
+    }
   }
   err.message[sizeof err.message - 1] = '\0';
   created.message = err.message;

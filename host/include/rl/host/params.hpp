@@ -3,7 +3,6 @@
 #pragma once
 
 #include <rl/plugin.h>
-
 #include <toml++/toml.h>
 
 #include <memory>
@@ -64,6 +63,10 @@ std::string allowed_text(const rl_param_spec_t& spec);
 
 // Parses a spec's default literal; throws PluginError when it is invalid.
 toml::table parse_default(const rl_plugin_descriptor_t& d, const rl_param_spec_t& spec);
+
+// "" when a spec's default literal parses and lies inside its own bounds and
+// choices, else why not (a rl::host::validate::DefaultCheck).
+std::string check_default(const rl_plugin_descriptor_t& d, const rl_param_spec_t& spec);
 
 // Checks a node against a spec; returns "" if it fits, else why not.
 std::string check_value(const rl_param_spec_t& spec, const toml::node& value);

@@ -15,7 +15,10 @@ namespace rl::host {
 class PluginLibrary {
  public:
   // Throws PluginError naming the file on any failure (missing file, missing
-  // dependency, no entry symbol, ABI major mismatch, no factory).
+  // dependency, no entry symbol, ABI major mismatch, no factory) and on
+  // every problem rl/host/validate.hpp finds in the entry, the factory and
+  // each descriptor with its parameter schema ("plugin 'x.so': agent 'q':
+  // rl_param_spec_t 'alpha': name declared twice").
   static std::shared_ptr<PluginLibrary> open(const std::string& path);
   ~PluginLibrary();
   PluginLibrary(const PluginLibrary&) = delete;
@@ -36,6 +39,16 @@ class PluginLibrary {
   const rl_plugin_factory_t* factory_ = nullptr;
   std::vector<const rl_plugin_descriptor_t*> descriptors_;
 };
+
+// Validates the entry's factory and the descriptors (rl/host/validate.hpp);
+// throws PluginError naming `path` and every problem. Used by the loader and
+// the checker alike.
+const rl_plugin_factory_t* validated_factory(const rl_plugin_entry_t& entry,
+                                             const std::string& path);
+std::vector<const rl_plugin_descriptor_t*> validated_descriptors(const rl_plugin_factory_t& f,
+                                                                 const std::string& path);
+// Throws PluginError("plugin '<path>': <problem>" for each), if any.
+void throw_problems(const std::string& path, const std::vector<std::string>& problems);
 
 std::string version_string(const rl_version_t& v);
 const char* kind_name(uint32_t kind);

@@ -7,7 +7,9 @@
 
 namespace rl::host {
 
-// Throws PluginError("<who>: <what> failed (<status>): <message>").
+// Throws PluginError("<who>: <what> failed (<status>): <message>"). A status
+// outside the ABI's values is treated as RL_STATUS_INTERNAL, and the message
+// says so.
 [[noreturn]] void throw_status(rl_status_t status, const rl_error_t& err, const std::string& who,
                                const char* what);
 // Throws as throw_status unless the status is ok. Inline: it runs after

@@ -7,6 +7,11 @@
 #include <rl/plugin.h>
 
 #include <cstddef>
+#include <cstdio>
+#include <mutex>
+#include <rl/host/validate.hpp>
+#include <set>
+#include <string>
 #include <vector>
 
 namespace rl::host {
@@ -34,13 +39,46 @@ RL_HOST_EXTENSION(rl_agent_tabular_values_t, rl_agent_t, RL_EXT_AGENT_TABULAR_VA
 RL_HOST_EXTENSION(rl_host_env_model_t, rl_host_t, RL_HOST_EXT_ENV_MODEL);
 #undef RL_HOST_EXTENSION
 
+namespace detail {
+inline std::string owner_name(const rl_env_t& e) { return validate::who(e.descriptor); }
+inline std::string owner_name(const rl_agent_t& a) { return validate::who(a.descriptor); }
+inline std::string owner_name(const rl_host_t&) { return "the host"; }
+// Warns once per extension struct (find_extension runs once per episode in
+// places, and the warning need not repeat).
+inline void warn_absent(const void* ext, const std::string& text) {
+  static std::mutex m;
+  static std::set<const void*> warned;
+  std::lock_guard<std::mutex> lock(m);
+  if (warned.insert(ext).second) std::fprintf(stderr, "warning: %s\n", text.c_str());
+}
+}  // namespace detail
+
 // The extension `Ext` of an environment, agent or host, or nullptr when it
-// is not offered (or the instance has no get_extension at all):
+// is not offered (or the instance has no get_extension at all). An extension
+// whose struct has a NULL member is treated as absent, with a warning naming
+// it on stderr (once per struct):
 //   const auto* state = find_extension<rl_agent_state_t>(*agent);
 template <class Ext>
 const Ext* find_extension(const typename Extension<Ext>::Owner& owner) {
   if (owner.get_extension == nullptr) return nullptr;
-  return static_cast<const Ext*>(owner.get_extension(&owner, Extension<Ext>::id));
+  const auto* ext = static_cast<const Ext*>(owner.get_extension(&owner, Extension<Ext>::id));
+  if (ext == nullptr) return nullptr;
+  if (const char* member = validate::null_member(*ext)) [[unlikely]] {
+    detail::warn_absent(ext, detail::owner_name(owner) + ": extension " + Extension<Ext>::id +
+                                 " ignored: " + member + " is NULL");
+    return nullptr;
+  }
+  return ext;
+}
+
+// When the owner offers `Ext` but its struct has a NULL member (so that
+// find_extension treats it as absent): that member ("rl_env_state_t.load");
+// else nullptr. For the checker, which reports it as a FAIL.
+template <class Ext>
+const char* extension_null_member(const typename Extension<Ext>::Owner& owner) {
+  if (owner.get_extension == nullptr) return nullptr;
+  const auto* ext = static_cast<const Ext*>(owner.get_extension(&owner, Extension<Ext>::id));
+  return ext == nullptr ? nullptr : validate::null_member(*ext);
 }
 
 // Accepts every count (read_counted's default).
