@@ -10,6 +10,7 @@ add_library(rl_conformance STATIC
   src/env_extension_checks.cpp
   src/env_pool.cpp
   src/env_runner.cpp
+  src/model_step.cpp
   src/report.cpp
   src/support.cpp)
 add_library(rl::conformance ALIAS rl_conformance)

@@ -1,5 +1,6 @@
 // Checks of an agent, created with its default parameters for a set of
 // standard spaces.
+#include <cmath>
 #include <memory>
 #include <optional>
 #include <rl/host/calls.hpp>
@@ -97,11 +98,13 @@ class AgentCheck {
       out.message = "create returned ok but no instance";
       return out;
     }
-    if (!a->destroy || !a->begin_episode || !a->act || !a->observe || !a->end_episode ||
-        !a->get_extension) {
+    validate::Problems problems;
+    validate::agent(*a, validate::who(&d_), problems);
+    if (!problems.empty()) {
       out.status = RL_STATUS_INTERNAL;
-      out.message = "the instance has a NULL function pointer";
-      return out;  // leaked: its destroy may be the NULL one
+      out.message = validate::join(problems);
+      if (a->destroy != nullptr) a->destroy(a);  // else leaked: it cannot be destroyed
+      return out;
     }
     out.agent.reset(a);
     return out;
@@ -218,7 +221,80 @@ class AgentCheck {
     discrete_calls(c, p, seed, env_seed, ra);
     state(c, p, a.agent.get());
     metrics(c, p);
+    extension_structs(p, a.agent.get());
+    values(c, p);
     return true;
+  }
+
+  // Every extension the agent offers has all its members (the host treats
+  // one with a NULL member as absent, with a warning).
+  void extension_structs(const std::string& p, const rl_agent_t* a) {
+    std::vector<std::string> problems;
+    auto probe = [&](const char* id, const char* member) {
+      if (member) problems.push_back(std::string(id) + ": " + member + " is NULL");
+    };
+    probe(RL_EXT_AGENT_STATE, extension_null_member<rl_agent_state_t>(*a));
+    probe(RL_EXT_AGENT_METRICS, extension_null_member<rl_agent_metrics_t>(*a));
+    probe(RL_EXT_AGENT_DISCRETE, extension_null_member<rl_agent_discrete_t>(*a));
+    probe(RL_EXT_AGENT_TABULAR_VALUES, extension_null_member<rl_agent_tabular_values_t>(*a));
+    report_.expect(problems.empty(), scope_, p + "extension_structs",
+                   problems.empty() ? "every extension offered has all its functions"
+                                    : validate::who(&d_) + ": " + join(problems) +
+                                          " (the host treats the extension as absent)");
+  }
+
+  // RL_EXT_AGENT_TABULAR_VALUES after training: one finite value and one
+  // greedy action inside the action space per state.
+  void values(const Combo& c, const std::string& p) {
+    Created m = create(c, *host_, derive(options_.seed, "agent"));
+    if (!m.agent) return;
+    const rl_agent_t* a = m.agent.get();
+    const auto* ext = find_extension<rl_agent_tabular_values_t>(*a);
+    if (ext == nullptr) {
+      report_.skip(scope_, p + "tabular_values",
+                   "no usable " RL_EXT_AGENT_TABULAR_VALUES " extension");
+      return;
+    }
+    const ScriptRun r =
+        run_script(a, c.observation, c.action, derive(options_.seed, "synthetic", 3));
+    if (!r.error.empty()) {
+      report_.fail(scope_, p + "tabular_values",
+                   "training before reading values failed: " + r.error);
+      return;
+    }
+    rl_error_t err{};
+    uint64_t n = 0;
+    rl_status_t st = ext->states(a, &n, &err);
+    if (st != RL_STATUS_OK || n > (uint64_t{1} << 26)) {
+      report_.fail(scope_, p + "tabular_values",
+                   st != RL_STATUS_OK ? "states returned " + status_text(st) + ": " + message(err)
+                                      : "states says " + std::to_string(n) + ", more than 2^26");
+      return;
+    }
+    std::vector<double> v(n);
+    std::vector<int64_t> g(n);
+    st = ext->values(a, v.data(), v.size(), &err);
+    if (st == RL_STATUS_OK) st = ext->greedy_actions(a, g.data(), g.size(), &err);
+    if (st != RL_STATUS_OK) {
+      report_.fail(
+          scope_, p + "tabular_values",
+          "reading values or greedy actions returned " + status_text(st) + ": " + message(err));
+      return;
+    }
+    std::string problem;
+    for (uint64_t i = 0; i < n && problem.empty(); ++i) {
+      if (!std::isfinite(v[i]))
+        problem = "v(" + std::to_string(i) + ") = " + std::to_string(v[i]) + " is not finite";
+      else if (c.action.kind == RL_SPACE_DISCRETE &&
+               !(g[i] >= 0 && static_cast<uint64_t>(g[i]) < c.action.n))
+        problem = "the greedy action of state " + std::to_string(i) + " is " +
+                  std::to_string(g[i]) + ", outside " + describe_space(c.action);
+    }
+    report_.expect(problem.empty(), scope_, p + "tabular_values",
+                   problem.empty() ? std::to_string(n) +
+                                         " states after training: finite values, greedy actions "
+                                         "inside the action space"
+                                   : problem);
   }
 
   void state(const Combo& c, const std::string& p, const rl_agent_t* a) {
@@ -275,11 +351,7 @@ class AgentCheck {
     const rl_agent_t* a = m.agent.get();
     const auto* ext = find_extension<rl_agent_metrics_t>(*a);
     if (ext == nullptr) {
-      report_.skip(scope_, p + "metrics", "no " RL_EXT_AGENT_METRICS " extension");
-      return;
-    }
-    if (!ext->metrics) {
-      report_.fail(scope_, p + "metrics", "the extension has a NULL function");
+      report_.skip(scope_, p + "metrics", "no usable " RL_EXT_AGENT_METRICS " extension");
       return;
     }
     auto call = [&](rl_metric_t* out, size_t cap, size_t* count, rl_error_t* err) {

@@ -5,6 +5,7 @@
 #include <cstring>
 #include <rl/host/check.hpp>
 #include <rl/host/plugin_library.hpp>
+#include <rl/host/validate.hpp>
 #include <set>
 #include <stdexcept>
 
@@ -93,17 +94,19 @@ void check_library(const std::string& path, const Options& options, Report& repo
   }
   report.pass(kScope, "abi", versions);
 
-  if (entry->get_factory == nullptr) {
-    report.fail(kScope, "factory", "the entry's get_factory is NULL");
+  validate::Problems problems;  // the host's validator, as the loader uses it
+  validate::entry(*entry, problems);
+  if (!problems.empty()) {
+    report.fail(kScope, "factory", validate::join(problems));
     return;
   }
   const auto* factory =
       static_cast<const rl_plugin_factory_t*>(entry->get_factory(RL_PLUGIN_FACTORY_ID));
-  if (factory == nullptr || !factory->count || !factory->descriptor || !factory->create_env ||
-      !factory->create_agent) {
+  if (factory != nullptr) validate::factory(*factory, problems);
+  if (factory == nullptr || !problems.empty()) {
     report.fail(kScope, "factory",
                 factory == nullptr ? "get_factory(\"" RL_PLUGIN_FACTORY_ID "\") returned NULL"
-                                   : "the factory has a NULL function pointer");
+                                   : validate::join(problems));
     return;
   }
   const uint32_t n = factory->count(factory);

@@ -4,16 +4,14 @@
 #include <rl/host/errors.hpp>
 #include <rl/host/params.hpp>
 #include <rl/host/plugin_library.hpp>
+#include <rl/host/validate.hpp>
 #include <set>
 
 namespace rl::host::check {
 
 namespace {
 
-bool snake_case(const char* s) {
-  static const std::regex kSnake("[a-z][a-z0-9]*(_[a-z0-9]+)*");
-  return s != nullptr && std::regex_match(s, kSnake);
-}
+bool snake_case(const char* s) { return validate::lower_snake_case(s); }
 
 bool present(const char* s) { return s != nullptr && s[0] != '\0'; }
 
@@ -27,29 +25,16 @@ bool semver(const char* s) {
 
 std::string quoted(const char* s) { return s ? "'" + std::string(s) + "'" : "NULL"; }
 
-// Every problem of one parameter spec, or "" when it is sound.
-std::string spec_problems(const rl_plugin_descriptor_t& d, const rl_param_spec_t& s) {
+// Every problem of one parameter spec, or "" when it is sound: the host's
+// validator (rl/host/validate.hpp, as the loader uses it) and the checker's
+// own advice (a doc for describe, known flag bits).
+std::string spec_problems(const rl_plugin_descriptor_t& d, size_t i) {
+  const rl_param_spec_t& s = d.params[i];
   std::vector<std::string> problems;
-  if (!snake_case(s.name))
-    problems.push_back("name " + quoted(s.name) + " is not lower_snake_case");
-  if (s.type > RL_PARAM_STRING_LIST)
-    problems.push_back("type " + std::to_string(s.type) + " is not an rl_param_type_t");
+  for (auto& p : validate::param_problems(d, i, &check_default)) problems.push_back(p);
   if (!present(s.doc)) problems.push_back("no doc");
   if (s.flags & ~(RL_PARAM_HAS_MIN | RL_PARAM_HAS_MAX | RL_PARAM_REQUIRED))
     problems.push_back("unknown flag bits " + std::to_string(s.flags));
-  if ((s.flags & RL_PARAM_HAS_MIN) && (s.flags & RL_PARAM_HAS_MAX) && !(s.min <= s.max))
-    problems.push_back("bounds with min > max (or NaN)");
-  if (s.choices != nullptr && s.type != RL_PARAM_STRING)
-    problems.push_back("choices on a parameter that is not a string");
-  if ((s.flags & RL_PARAM_REQUIRED) && s.default_value != nullptr)
-    problems.push_back("RL_PARAM_REQUIRED together with a default");
-  if (s.default_value != nullptr && s.type <= RL_PARAM_STRING_LIST && s.name != nullptr) {
-    try {
-      parse_default(d, s);  // parses the literal and checks type, bounds and choices
-    } catch (const PluginError& e) {
-      problems.push_back(e.what());
-    }
-  }
   std::string text;
   for (const auto& p : problems) text += (text.empty() ? "" : "; ") + p;
   return text;
@@ -78,9 +63,14 @@ void check_descriptor(const rl_plugin_descriptor_t& d, Report& report) {
       kind_ok, scope, "descriptor.kind",
       kind_ok ? std::string(kind_name(d.kind))
               : "kind " + std::to_string(d.kind) + " is neither environment (0) nor agent (1)");
-  report.expect(d.abi_version.major == RL_ABI_VERSION_MAJOR, scope, "descriptor.abi",
-                "descriptor ABI " + version_string(d.abi_version) + ", host ABI " +
-                    version_string(rl_version_t RL_ABI_VERSION_INIT));
+  const bool abi_ok = d.abi_version.major == RL_ABI_VERSION_MAJOR;
+  report.expect(abi_ok, scope, "descriptor.abi",
+                abi_ok ? "descriptor ABI " + version_string(d.abi_version) + ", host ABI " +
+                             version_string(rl_version_t RL_ABI_VERSION_INIT)
+                       : validate::who(&d) + ": rl_plugin_descriptor_t.abi_version is " +
+                             version_string(d.abi_version) + ", host ABI " +
+                             version_string(rl_version_t RL_ABI_VERSION_INIT) +
+                             " (the major versions must match)");
 
   if (d.param_count > 0 && d.params == nullptr) {
     report.fail(scope, "params",
@@ -91,9 +81,10 @@ void check_descriptor(const rl_plugin_descriptor_t& d, Report& report) {
   for (size_t i = 0; i < d.param_count; ++i) {
     const rl_param_spec_t& s = d.params[i];
     const std::string name = s.name ? s.name : "#" + std::to_string(i);
-    std::string problems = spec_problems(d, s);
+    std::string problems = spec_problems(d, i);
     if (s.name != nullptr && !seen.insert(s.name).second)
-      problems += std::string(problems.empty() ? "" : "; ") + "name declared twice";
+      problems += std::string(problems.empty() ? "" : "; ") + validate::who(&d) +
+                  ": rl_param_spec_t '" + s.name + "': name declared twice";
     if (problems.empty()) {
       std::string what = std::string(param_type_name(s.type)) + ", default " +
                          (s.default_value                 ? s.default_value

@@ -2,6 +2,7 @@
 
 #include <rl/host/errors.hpp>
 #include <rl/host/spaces.hpp>
+#include <rl/host/validate.hpp>
 
 namespace rl::host::check {
 
@@ -17,10 +18,11 @@ EnvHandle EnvContext::create(bool report_success) {
     return nullptr;
   }
   EnvHandle h(env);
-  if (!env->destroy || !env->observation_space || !env->action_space || !env->reset || !env->step ||
-      !env->episode_metrics || !env->get_extension) {
-    report_.fail(scope_, "env.create", "the instance has a NULL function pointer");
-    h.release();  // destroy may be the NULL one
+  validate::Problems problems;
+  validate::env(*env, validate::who(&d_), problems);
+  if (!problems.empty()) {
+    report_.fail(scope_, "env.create", validate::join(problems));
+    if (env->destroy == nullptr) h.release();  // cannot be destroyed
     return nullptr;
   }
   if (report_success)

@@ -3,9 +3,11 @@
 #include <cmath>
 #include <rl/host/calls.hpp>
 #include <rl/host/spaces.hpp>
+#include <rl/host/validate.hpp>
 
 #include "env_context.hpp"
 #include "env_runner.hpp"
+#include "model_step.hpp"
 
 namespace rl::host::check {
 
@@ -18,6 +20,7 @@ class EnvExtensionCheck : EnvContext {
   void run() {
     EnvHandle env = create();
     if (!env || !spaces(env.get())) return;
+    extension_structs(env.get());
     state();
     tabular_model();
     render_ansi();
@@ -30,11 +33,7 @@ class EnvExtensionCheck : EnvContext {
     if (!a || !b) return;
     const auto* ext = find_extension<rl_env_state_t>(*a);
     if (ext == nullptr) {
-      report_.skip(scope_, "env.state_round_trip", "no " RL_EXT_ENV_STATE " extension");
-      return;
-    }
-    if (!ext->save || !ext->load) {
-      report_.fail(scope_, "env.state_round_trip", "the extension has a NULL function");
+      report_.skip(scope_, "env.state_round_trip", "no usable " RL_EXT_ENV_STATE " extension");
       return;
     }
     EnvRunner ra(a.get(), obs_, act_, options_.seed);
@@ -87,17 +86,16 @@ class EnvExtensionCheck : EnvContext {
     if (!env) return;
     const auto* m = find_extension<rl_env_tabular_model_t>(*env);
     if (m == nullptr) {
-      report_.skip(scope_, "env.model_size", "no " RL_EXT_ENV_TABULAR_MODEL " extension");
+      report_.skip(scope_, "env.model_size", "no usable " RL_EXT_ENV_TABULAR_MODEL " extension");
+      report_.skip(scope_, "env.model_step", "no usable " RL_EXT_ENV_TABULAR_MODEL " extension");
       return;
     }
     uint64_t states = 0, actions = 0;
     rl_error_t err{};
-    const rl_status_t st =
-        m->size ? m->size(env.get(), &states, &actions, &err) : RL_STATUS_INTERNAL;
-    if (st != RL_STATUS_OK || !m->outcomes) {
+    const rl_status_t st = m->size(env.get(), &states, &actions, &err);
+    if (st != RL_STATUS_OK) {
       report_.fail(scope_, "env.model_size",
-                   m->size && m->outcomes ? "size returned " + status_text(st) + ": " + message(err)
-                                          : "the extension has a NULL function");
+                   "size returned " + status_text(st) + ": " + message(err));
       return;
     }
     std::string size_problem;
@@ -170,6 +168,33 @@ class EnvExtensionCheck : EnvContext {
                    next_problem.empty()
                        ? all + ": next states in [0, " + std::to_string(states) + ")"
                        : next_problem);
+    if (!buffer_problem.empty() || !probability_problem.empty() || !next_problem.empty()) {
+      report_.skip(scope_, "env.model_step", "the model itself is not sound (see above)");
+      return;
+    }
+    const ModelStepResult r = check_model_against_step(*env, *m, states, actions, options_.seed);
+    report_.expect(r.ok, scope_, "env.model_step", r.detail);
+  }
+
+  // Every extension the environment offers has all its members: one whose
+  // struct has a NULL member is treated as absent by the host (with a
+  // warning), which is a FAIL here.
+  void extension_structs(const rl_env_t* env) {
+    std::vector<std::string> problems;
+    auto probe = [&](const char* id, const char* member) {
+      if (member) problems.push_back(std::string(id) + ": " + member + " is NULL");
+    };
+    probe(RL_EXT_ENV_TABULAR_MODEL, extension_null_member<rl_env_tabular_model_t>(*env));
+    probe(RL_EXT_ENV_RENDER_ANSI, extension_null_member<rl_env_render_ansi_t>(*env));
+    probe(RL_EXT_ENV_RENDER_PNG, extension_null_member<rl_env_render_png_t>(*env));
+    probe(RL_EXT_ENV_STATE, extension_null_member<rl_env_state_t>(*env));
+    probe(RL_EXT_ENV_DISCRETE, extension_null_member<rl_env_discrete_t>(*env));
+    std::string text;
+    for (const auto& p : problems) text += (text.empty() ? "" : "; ") + p;
+    report_.expect(problems.empty(), scope_, "env.extension_structs",
+                   problems.empty() ? "every extension offered has all its functions"
+                                    : validate::who(&d_) + ": " + text +
+                                          " (the host treats the extension as absent)");
   }
 
   // RL_EXT_ENV_DISCRETE must give what step gives, value for value.
@@ -181,12 +206,10 @@ class EnvExtensionCheck : EnvContext {
       report_.skip(scope_, "env.discrete_steps", "no " RL_EXT_ENV_DISCRETE " extension");
       return;
     }
-    if (obs_.kind != RL_SPACE_DISCRETE || act_.kind != RL_SPACE_DISCRETE || ext->step == nullptr) {
+    if (obs_.kind != RL_SPACE_DISCRETE || act_.kind != RL_SPACE_DISCRETE) {
       report_.fail(scope_, "env.discrete_steps",
-                   ext->step == nullptr
-                       ? "the extension has a NULL function"
-                       : "offered, but the spaces are " + describe_space(obs_) + " -> " +
-                             describe_space(act_) + ", not both discrete");
+                   "offered, but the spaces are " + describe_space(obs_) + " -> " +
+                       describe_space(act_) + ", not both discrete");
       return;
     }
     EnvRunner ra(a.get(), obs_, act_, options_.seed), rb(b.get(), obs_, act_, options_.seed);
@@ -220,7 +243,7 @@ class EnvExtensionCheck : EnvContext {
     std::string text;
     rl::sdk::StringSink out(text);
     rl_error_t err{};
-    const rl_status_t st = ext->render ? ext->render(env.get(), out.stream(), &err) : RL_STATUS_INTERNAL;
+    const rl_status_t st = ext->render(env.get(), out.stream(), &err);
     report_.expect(st == RL_STATUS_OK, scope_, "env.render_ansi",
                    st == RL_STATUS_OK
                        ? "rendered " + std::to_string(text.size()) + " bytes after 3 steps"

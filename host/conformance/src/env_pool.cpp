@@ -3,6 +3,7 @@
 #include <rl/host/errors.hpp>
 #include <rl/host/params.hpp>
 #include <rl/host/spaces.hpp>
+#include <rl/host/validate.hpp>
 #include <set>
 
 namespace rl::host::check {
@@ -17,6 +18,12 @@ std::string EnvPool::add(const rl_plugin_factory_t& factory, const rl_plugin_des
     const rl_status_t st = factory.create_env(&factory, d.id, params.c(), host_.c(), &env, &err);
     if (st != RL_STATUS_OK || env == nullptr)
       return "create returned " + status_text(st) + ": " + message(err);
+    validate::Problems problems;
+    validate::env(*env, validate::who(&d), problems);
+    if (!problems.empty()) {
+      if (env->destroy != nullptr) env->destroy(env);
+      return validate::join(problems);
+    }
     envs_.emplace_back(env);
     EnvSpaces s;
     s.label = std::string("env:") + d.id;

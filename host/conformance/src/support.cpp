@@ -7,6 +7,7 @@
 #include <limits>
 #include <rl/host/calls.hpp>
 #include <rl/host/status.hpp>
+#include <rl/host/validate.hpp>
 #include <rl/host/version.hpp>
 #include <sstream>
 
@@ -80,6 +81,8 @@ std::string message(const rl_error_t& err) {
 }
 
 std::string status_text(rl_status_t status) {
+  if (!validate::known_status(status))
+    return "internal (" + validate::unknown_status_note(status) + ")";
   return std::string(status_name(status)) + " (" + std::to_string(static_cast<int>(status)) + ")";
 }
 
