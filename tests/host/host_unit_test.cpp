@@ -91,9 +91,9 @@ TEST_CASE("spaces: membership") {
   d.n = 3;
   d.size = 1;
   const double ok = 2, frac = 1.5, out = 3;
-  REQUIRE(space_contains(d, &ok));
-  REQUIRE_FALSE(space_contains(d, &frac));
-  REQUIRE_FALSE(space_contains(d, &out));
+  REQUIRE(rl_space_contains(&d, &ok));
+  REQUIRE_FALSE(rl_space_contains(&d, &frac));
+  REQUIRE_FALSE(rl_space_contains(&d, &out));
   const double low[] = {-1, -1}, high[] = {1, 1};
   rl_space_t b{};
   b.kind = RL_SPACE_BOX;
@@ -103,9 +103,9 @@ TEST_CASE("spaces: membership") {
   b.low = low;
   b.high = high;
   const double in[] = {0.5, -1}, nan[] = {0, std::nan("")}, over[] = {0, 1.01};
-  REQUIRE(space_contains(b, in));
-  REQUIRE_FALSE(space_contains(b, nan));
-  REQUIRE_FALSE(space_contains(b, over));
+  REQUIRE(rl_space_contains(&b, in));
+  REQUIRE_FALSE(rl_space_contains(&b, nan));
+  REQUIRE_FALSE(rl_space_contains(&b, over));
   REQUIRE(describe_space(b) == "box[2] in [-1, 1]");
 }
 
