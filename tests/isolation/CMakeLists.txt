@@ -39,7 +39,7 @@ option(RL_FUZZ "Build the fuzz targets with libFuzzer (needs clang)" OFF)
 # The decoders' source is compiled into the target, so that libFuzzer sees
 # their coverage.
 add_executable(fuzz_worker_messages fuzz_worker_messages.cpp ${CMAKE_SOURCE_DIR}/host/isolation/src/wire.cpp)
-target_link_libraries(fuzz_worker_messages PRIVATE rl::plugin_api)
+target_link_libraries(fuzz_worker_messages PRIVATE rl::plugin_api rl::host_calls)
 target_include_directories(fuzz_worker_messages PRIVATE ${CMAKE_SOURCE_DIR}/host/isolation/src
                            ${CMAKE_SOURCE_DIR}/host/isolation/include)
 if(RL_FUZZ)
