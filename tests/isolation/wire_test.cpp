@@ -1,11 +1,11 @@
 // The host's decoders of worker messages reject what they must.
-#include "support.hpp"
 #include "wire.hpp"
 
 #include <catch2/catch.hpp>
-
 #include <cmath>
 #include <limits>
+
+#include "support.hpp"
 
 using iso_test::model_outcome;
 using namespace rl::isolation;
@@ -38,12 +38,18 @@ TEST_CASE("wire: messages round-trip") {
 TEST_CASE("wire: truncated, oversized and trailing input is rejected") {
   wire::Created c{RL_STATUS_OK, "hello"};
   auto bytes = wire::encode_created(c);
-  for (size_t n = 0; n < bytes.size(); ++n) CHECK_THROWS_AS(wire::decode_created(bytes.data(), n), wire::DecodeError);
+  for (size_t n = 0; n < bytes.size(); ++n)
+    CHECK_THROWS_AS(wire::decode_created(bytes.data(), n), wire::DecodeError);
   bytes.push_back(0);
   CHECK_THROWS_AS(wire::decode_created(bytes.data(), bytes.size()), wire::DecodeError);
-  wire::Created bad{99, ""};
+  // A status the ABI does not define is the plugin's RL_STATUS_INTERNAL, not a
+  // breach of the protocol (plugin.h), and the message says what came back.
+  wire::Created bad{99, "oops"};
   const auto b = wire::encode_created(bad);
-  CHECK_THROWS_AS(wire::decode_created(b.data(), b.size()), wire::DecodeError);
+  const wire::Created mapped = wire::decode_created(b.data(), b.size());
+  CHECK(mapped.status == RL_STATUS_INTERNAL);
+  CHECK(mapped.message.find("status 99 is not an rl_status_t value") != std::string::npos);
+  CHECK(mapped.message.find("oops") != std::string::npos);
   // A list that claims more elements than allowed.
   const uint8_t huge[] = {0xff, 0xff, 0xff, 0x7f};
   CHECK_THROWS_AS(wire::decode_protections(huge, sizeof huge), wire::DecodeError);
@@ -58,8 +64,10 @@ TEST_CASE("wire: replies and actions are checked") {
   r.message[10] = '\0';
   CHECK(wire::check_reply(r, 5).message == std::string(10, 'x'));
   CHECK_THROWS_AS(wire::check_reply(r, 6), wire::DecodeError);  // wrong call number
-  r.status = 77;
-  CHECK_THROWS_AS(wire::check_reply(r, 5), wire::DecodeError);
+  r.status = 77;  // unknown: RL_STATUS_INTERNAL, with a message saying so
+  const wire::Reply unknown = wire::check_reply(r, 5);
+  CHECK(unknown.status == RL_STATUS_INTERNAL);
+  CHECK(unknown.message.find("status 77 is not an rl_status_t value") != std::string::npos);
 
   rl_space_t d{};
   d.kind = RL_SPACE_DISCRETE;
@@ -79,7 +87,8 @@ TEST_CASE("wire: replies and actions are checked") {
   box.size = 2;
   box.low = low;
   box.high = high;
-  const double in[] = {0.5, -1}, out[] = {0.5, 1.5}, inf[] = {std::numeric_limits<double>::infinity(), 0};
+  const double in[] = {0.5, -1}, out[] = {0.5, 1.5},
+               inf[] = {std::numeric_limits<double>::infinity(), 0};
   CHECK(wire::check_action(in, box).empty());
   CHECK_FALSE(wire::check_action(out, box).empty());
   CHECK_FALSE(wire::check_action(inf, box).empty());
@@ -87,14 +96,13 @@ TEST_CASE("wire: replies and actions are checked") {
 
 namespace {
 
-
 // 2 states, 2 actions; (1, *) is terminal.
 wire::EnvModel small_model() {
   wire::EnvModel m;
   m.states = 2;
   m.actions = 2;
-  m.outcomes = {model_outcome(0.75, 1, 1.5, 1), model_outcome(0.25, 0, -0.5, 0), model_outcome(1, 0, 0, 0),
-                model_outcome(1, 1, 0, 1), model_outcome(1, 1, 0, 1)};
+  m.outcomes = {model_outcome(0.75, 1, 1.5, 1), model_outcome(0.25, 0, -0.5, 0),
+                model_outcome(1, 0, 0, 0), model_outcome(1, 1, 0, 1), model_outcome(1, 1, 0, 1)};
   m.begin = {0, 2, 3, 4, 5};
   return m;
 }
@@ -104,13 +112,15 @@ wire::EnvModel small_model() {
 TEST_CASE("wire: the environment model round-trips and every fault is rejected") {
   const wire::EnvModel m = small_model();
   const auto bytes = wire::encode_env_model(m);
-  CHECK(bytes.size() == wire::kModelHeaderBytes + 4 * wire::kModelPairBytes + 5 * wire::kModelOutcomeBytes);
+  CHECK(bytes.size() ==
+        wire::kModelHeaderBytes + 4 * wire::kModelPairBytes + 5 * wire::kModelOutcomeBytes);
   const wire::EnvModel back = wire::decode_env_model(bytes.data(), bytes.size());
   CHECK(back.states == 2);
   CHECK(back.actions == 2);
   CHECK(back.begin == m.begin);
   REQUIRE(back.outcomes.size() == m.outcomes.size());
-  CHECK(std::memcmp(back.outcomes.data(), m.outcomes.data(), m.outcomes.size() * sizeof m.outcomes[0]) == 0);
+  CHECK(std::memcmp(back.outcomes.data(), m.outcomes.data(),
+                    m.outcomes.size() * sizeof m.outcomes[0]) == 0);
   CHECK(back.at(0, 0).size() == 2);
   CHECK(back.at(0, 1)[0].next_state == 0);
 
@@ -169,7 +179,8 @@ TEST_CASE("wire: the environment model round-trips and every fault is rejected")
   overflow.u64(1ull << 63);
   overflow.u64(4);
   for (int i = 0; i < 64; ++i) overflow.u32(0);
-  CHECK_THROWS_AS(wire::decode_env_model(overflow.bytes().data(), overflow.bytes().size()), wire::DecodeError);
+  CHECK_THROWS_AS(wire::decode_env_model(overflow.bytes().data(), overflow.bytes().size()),
+                  wire::DecodeError);
 
   // check_outcomes on its own.
   const rl_model_outcome_t fine[] = {model_outcome(0.5, 0, 0, 0), model_outcome(0.5, 1, 1, 1)};
@@ -214,17 +225,20 @@ TEST_CASE("wire: tabular values round-trip and are checked") {
   e.u32(0);  // metrics
   e.u32(0);  // data
   e.u32(wire::kMaxValues + 1);
-  CHECK_THROWS_WITH(wire::decode_ext_reply(e.bytes().data(), e.bytes().size()), Catch::Contains("exceeds"));
+  CHECK_THROWS_WITH(wire::decode_ext_reply(e.bytes().data(), e.bytes().size()),
+                    Catch::Contains("exceeds"));
 
   rl_space_t d{};
   d.kind = RL_SPACE_DISCRETE;
   d.n = 3;
   d.size = 1;
   CHECK(wire::check_tabular_values(r.values, r.greedy, d).empty());
-  CHECK(wire::check_tabular_values({std::nan("")}, {0}, d).find("state 0 is nan") != std::string::npos);
+  CHECK(wire::check_tabular_values({std::nan("")}, {0}, d).find("state 0 is nan") !=
+        std::string::npos);
   CHECK(wire::check_tabular_values({0, -std::numeric_limits<double>::infinity()}, {0, 0}, d)
             .find("state 1 is -inf") != std::string::npos);
-  CHECK(wire::check_tabular_values({0}, {3}, d).find("outside the action space [0, 3)") != std::string::npos);
+  CHECK(wire::check_tabular_values({0}, {3}, d).find("outside the action space [0, 3)") !=
+        std::string::npos);
   CHECK(wire::check_tabular_values({0}, {-1}, d).find("is -1, outside") != std::string::npos);
   CHECK_FALSE(wire::check_tabular_values({0, 1}, {0}, d).empty());
   rl_space_t box = d;
