@@ -97,7 +97,8 @@ inline void param(const rl_plugin_descriptor_t& d, const rl_param_spec_t& s, siz
     out.push_back(prefix + "type " + std::to_string(s.type) + " is not an rl_param_type_t");
   if ((s.flags & RL_PARAM_HAS_MIN) && (s.flags & RL_PARAM_HAS_MAX) && !(s.min <= s.max)) {
     char bounds[96];
-    std::snprintf(bounds, sizeof bounds, "min %g > max %g (or NaN)", s.min, s.max);
+    std::snprintf(bounds, sizeof bounds, "bounds with min > max (min %g, max %g, or NaN)", s.min,
+                  s.max);
     out.push_back(prefix + bounds);
   }
   if (s.choices != nullptr && s.type != RL_PARAM_STRING)
