@@ -164,7 +164,8 @@ host::AgentHandle IsolatedAgents::create(const host::ParamSet& params, const rl_
   const rl_agent_t* a = agent_->agent();
   if (a == nullptr) {
     const auto& o = agent_->outcome();
-    throw host::PluginError("agent '" + chosen_.id + "': create failed in its sandboxed worker (" +
+    throw host::PluginError("agent '" + chosen_.id + "' (" + file_ +
+                            "): create failed in its sandboxed worker (" +
                             std::string(verdict_name(o.verdict)) + "): " + o.message);
   }
   return host::AgentHandle(a);
