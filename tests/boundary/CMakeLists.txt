@@ -55,3 +55,7 @@ rl_add_test(test_boundary
   SOURCES boundary_test.cpp ../host/run_helpers.cpp
   DEPENDS rlhost rlworker ${rl_broken_targets})
 target_include_directories(test_boundary PRIVATE ../host)
+
+# The statistics of env.model_step (a private header of the checker).
+rl_add_test(test_boundary_model SOURCES model_test_critical.cpp LIBRARIES rl::conformance)
+target_include_directories(test_boundary_model PRIVATE ${CMAKE_SOURCE_DIR}/host/conformance/src)
