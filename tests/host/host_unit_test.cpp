@@ -1,4 +1,5 @@
 // The host's building blocks: suggestions, overrides, parameter checking.
+#include <catch2/catch.hpp>
 #include <rl/host/errors.hpp>
 #include <rl/host/params.hpp>
 #include <rl/host/scenario.hpp>
@@ -7,23 +8,23 @@
 
 #include "suggest.hpp"  // private to the host (rl::host_internal)
 
-#include <catch2/catch.hpp>
-
 using namespace rl::host;
 
 namespace {
 
 const char* const kChoices[] = {"constant", "linear", nullptr};
 const rl_param_spec_t kSpecs[] = {
-    {"alpha", RL_PARAM_REAL, RL_PARAM_HAS_MIN | RL_PARAM_HAS_MAX, 0, 1, "0.1", nullptr, "step size"},
+    {"alpha", RL_PARAM_REAL, RL_PARAM_HAS_MIN | RL_PARAM_HAS_MAX, 0, 1, "0.1", nullptr,
+     "step size"},
     {"episodes", RL_PARAM_INT, RL_PARAM_HAS_MIN, 1, 0, "10", nullptr, "count"},
     {"schedule", RL_PARAM_STRING, 0, 0, 0, "\"constant\"", kChoices, "schedule"},
     {"hidden", RL_PARAM_INT_LIST, RL_PARAM_HAS_MIN, 1, 0, "[64, 64]", nullptr, "sizes"},
     {"layout", RL_PARAM_REAL_LIST, 0, 0, 0, nullptr, nullptr, "rows"},
-    {"policy", RL_PARAM_INT_LIST, RL_PARAM_REQUIRED, 0, 0, nullptr, nullptr, "one action per state"},
+    {"policy", RL_PARAM_INT_LIST, RL_PARAM_REQUIRED, 0, 0, nullptr, nullptr,
+     "one action per state"},
 };
-const rl_plugin_descriptor_t kDesc = {RL_ABI_VERSION_INIT, "test", "Test", "1.0.0", RL_PLUGIN_AGENT,
-                                      "test", kSpecs, 6};
+const rl_plugin_descriptor_t kDesc = {RL_ABI_VERSION_INIT, "test", "Test", "1.0.0",
+                                      RL_PLUGIN_AGENT,     "test", kSpecs, 6};
 
 ParamSet build(const std::string& text) {
   toml::table t = toml::parse(text);
@@ -67,15 +68,16 @@ TEST_CASE("parameters: errors name location, key, value and what is allowed") {
     return std::string("no error");
   };
   REQUIRE_THAT(message("policy = [0]\nalpha = 2"), Catch::Contains("f.toml:2:9") &&
-                                                    Catch::Contains("agent.params.alpha = 2") &&
-                                                    Catch::Contains("[0, 1]"));
+                                                       Catch::Contains("agent.params.alpha = 2") &&
+                                                       Catch::Contains("[0, 1]"));
   REQUIRE_THAT(message("policy = [0]\nalpah = 0.2"), Catch::Contains("did you mean 'alpha'?"));
-  REQUIRE_THAT(message("policy = [0]\nepisodes = 2.5"), Catch::Contains("must be a integer") ||
-                                                         Catch::Contains("must be an integer"));
+  REQUIRE_THAT(message("policy = [0]\nepisodes = 2.5"),
+               Catch::Contains("must be a integer") || Catch::Contains("must be an integer"));
   REQUIRE_THAT(message("policy = [0]\nschedule = \"cubic\""),
                Catch::Contains("one of \"constant\", \"linear\""));
   REQUIRE_THAT(message("policy = [0]\nhidden = [64, 0]"), Catch::Contains("element 0"));
-  REQUIRE_THAT(message("policy = [0]\nlayout = [[1, 2], [3]]"), Catch::Contains("rows of different lengths"));
+  REQUIRE_THAT(message("policy = [0]\nlayout = [[1, 2], [3]]"),
+               Catch::Contains("rows of different lengths"));
   REQUIRE_THAT(message("alpha = 0.5"), Catch::Contains("needs parameter 'agent.params.policy'"));
 }
 
