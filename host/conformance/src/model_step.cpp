@@ -137,6 +137,50 @@ ModelStepResult check_model_against_step(const rl_env_t& env, const rl_env_tabul
     z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
     return z ^ (z >> 31);
   };
+  // Steering, once every action of s is full: the model's expected number of
+  // steps to a state with an action not yet full (value iteration, an ended
+  // episode costing kEnd), recomputed when a row fills. The choice depends on
+  // the past only, so the samples of each row stay those of step.
+  const bool steer = states * actions <= 20000;
+  bool replan = true;
+  uint64_t last_plan = 0;
+  std::vector<double> to_go;
+  constexpr double kEnd = 1e6, kFar = 1e12;
+  auto q_value = [&](uint64_t s, uint64_t a) {
+    const Row* row = row_of(s, a);
+    if (row == nullptr) return kFar;
+    double v = 1.0;
+    for (size_t j = 0; j < row->keys.size(); ++j)
+      v += row->p[j] * (row->keys[j].terminal ? kEnd : to_go[row->keys[j].next]);
+    return v;
+  };
+  auto plan = [&]() {
+    to_go.assign(states, kFar);
+    for (uint64_t s = 0; s < states; ++s)
+      for (uint64_t a = 0; a < actions; ++a)
+        if (taken[s * actions + a] < kModelSamples) to_go[s] = 0.0;
+    for (int sweep = 0; sweep < 200; ++sweep) {
+      bool changed = false;
+      for (uint64_t s = 0; s < states; ++s) {
+        if (to_go[s] == 0.0) continue;
+        double best = kFar;
+        for (uint64_t a = 0; a < actions; ++a) best = std::min(best, q_value(s, a));
+        if (best < to_go[s] * (1 - 1e-12)) to_go[s] = best, changed = true;
+      }
+      if (!changed) break;
+    }
+  };
+  auto toward_unfull = [&](uint64_t s) {
+    const uint64_t start = random() % actions;  // ties: a seeded choice
+    uint64_t best = start;
+    double best_q = q_value(s, start);
+    for (uint64_t i = 1; i < actions; ++i) {
+      const uint64_t a = (start + i) % actions;
+      const double q = q_value(s, a);
+      if (q < best_q) best = a, best_q = q;
+    }
+    return best;
+  };
   uint64_t steps = 0, episode = 0, last_new_row = 0;
   bool in_episode = false;
   std::string failure;
@@ -157,7 +201,11 @@ ModelStepResult check_model_against_step(const rl_env_t& env, const rl_env_tabul
     for (uint64_t b = 1; b < actions; ++b)
       if (taken[s * actions + b] < taken[s * actions + a]) a = b;
     const bool full = taken[s * actions + a] >= kModelSamples;
-    if (full) a = random() % actions;
+    if (full) {
+      if (steer && (to_go.empty() || (replan && steps - last_plan >= 1000)))
+        plan(), replan = false, last_plan = steps;
+      a = steer ? toward_unfull(s) : random() % actions;
+    }
     Row* row = row_of(s, a);
     if (row == nullptr) {
       failure =
@@ -173,7 +221,7 @@ ModelStepResult check_model_against_step(const rl_env_t& env, const rl_env_tabul
     }
     ++steps;
     if (!full) {
-      ++taken[s * actions + a];
+      if (++taken[s * actions + a] == kModelSamples) replan = true;
       const uint64_t ns = static_cast<uint64_t>(next);
       size_t j = 0;
       while (j < row->keys.size() &&

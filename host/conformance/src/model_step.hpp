@@ -23,10 +23,11 @@ struct ModelStepResult {
 // Samples `step` from every (state, action) reachable from the reset
 // distribution within the budget (episodes from reset with seeds derived
 // from `seed`, choosing at each visit of s the action of s sampled least so
-// far) and compares each row with the model: a transition the model gives
-// probability 0 fails at once, a deterministic row must match exactly, and a
-// row with several outcomes passes a Pearson chi-square goodness-of-fit test
-// at level kModelFalseAlarm / (rows tested).
+// far, or once all are sampled, the action the model says leads soonest to
+// a state still short of samples) and compares each row with the model: a transition the model
+// gives probability 0 fails at once, a deterministic row must match exactly, and a row with several
+// outcomes passes a Pearson chi-square goodness-of-fit test at level kModelFalseAlarm / (rows
+// tested).
 ModelStepResult check_model_against_step(const rl_env_t& env, const rl_env_tabular_model_t& model,
                                          uint64_t states, uint64_t actions, uint64_t seed);
 
