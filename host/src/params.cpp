@@ -164,6 +164,17 @@ toml::table parse_default(const rl_plugin_descriptor_t& d, const rl_param_spec_t
   }
 }
 
+std::string check_default(const rl_plugin_descriptor_t& d, const rl_param_spec_t& spec) {
+  (void)d;
+  try {
+    toml::table t = toml::parse(std::string("v = ") + spec.default_value);
+    const std::string why = check_value(spec, *t.get("v"));
+    return why;
+  } catch (const toml::parse_error&) {
+    return "is not a TOML value";
+  }
+}
+
 void ParamSet::add(const rl_param_spec_t& spec, const toml::node& value) {
   auto item = std::make_unique<Item>();
   item->name = spec.name;

@@ -43,9 +43,14 @@ TEST_CASE("wire: truncated, oversized and trailing input is rejected") {
     CHECK_THROWS_AS(wire::decode_created(bytes.data(), n), wire::DecodeError);
   bytes.push_back(0);
   CHECK_THROWS_AS(wire::decode_created(bytes.data(), bytes.size()), wire::DecodeError);
-  wire::Created bad{99, ""};
+  // A status the ABI does not define is the plugin's RL_STATUS_INTERNAL, not a
+  // breach of the protocol (plugin.h), and the message says what came back.
+  wire::Created bad{99, "oops"};
   const auto b = wire::encode_created(bad);
-  CHECK_THROWS_AS(wire::decode_created(b.data(), b.size()), wire::DecodeError);
+  const wire::Created mapped = wire::decode_created(b.data(), b.size());
+  CHECK(mapped.status == RL_STATUS_INTERNAL);
+  CHECK(mapped.message.find("status 99 is not an rl_status_t value") != std::string::npos);
+  CHECK(mapped.message.find("oops") != std::string::npos);
   // A list that claims more elements than allowed.
   const uint8_t huge[] = {0xff, 0xff, 0xff, 0x7f};
   CHECK_THROWS_AS(wire::decode_protections(huge, sizeof huge), wire::DecodeError);
@@ -60,8 +65,10 @@ TEST_CASE("wire: replies and actions are checked") {
   r.message[10] = '\0';
   CHECK(wire::check_reply(r, 5).message == std::string(10, 'x'));
   CHECK_THROWS_AS(wire::check_reply(r, 6), wire::DecodeError);  // wrong call number
-  r.status = 77;
-  CHECK_THROWS_AS(wire::check_reply(r, 5), wire::DecodeError);
+  r.status = 77;  // unknown: RL_STATUS_INTERNAL, with a message saying so
+  const wire::Reply unknown = wire::check_reply(r, 5);
+  CHECK(unknown.status == RL_STATUS_INTERNAL);
+  CHECK(unknown.message.find("status 77 is not an rl_status_t value") != std::string::npos);
 
   rl_space_t d{};
   d.kind = RL_SPACE_DISCRETE;

@@ -7,6 +7,7 @@
 #include <cerrno>
 #include <cmath>
 #include <ctime>
+#include <rl/host/validate.hpp>
 
 namespace rl::isolation::wire {
 
@@ -374,6 +375,19 @@ Loaded decode_loaded(const uint8_t* data, size_t size) {
   return l;
 }
 
+namespace {
+// A status the ABI does not define is the plugin's error, not a breach of
+// the protocol: it means RL_STATUS_INTERNAL (plugin.h), and the message says
+// what came back.
+void note_unknown_status(uint32_t& status, std::string& message) {
+  if (host::validate::known_status(static_cast<rl_status_t>(status))) return;
+  message = host::validate::unknown_status_note(static_cast<int32_t>(status)) +
+            (message.empty() ? std::string() : ": " + message);
+  if (message.size() >= RL_ERROR_MESSAGE_CAPACITY) message.resize(RL_ERROR_MESSAGE_CAPACITY - 1);
+  status = RL_STATUS_INTERNAL;
+}
+}  // namespace
+
 std::vector<uint8_t> encode_created(const Created& c) {
   Encoder e;
   e.u32(c.status);
@@ -387,9 +401,8 @@ Created decode_created(const uint8_t* data, size_t size) {
   Decoder d(data, size);
   Created c;
   c.status = d.u32();
-  if (c.status > RL_STATUS_INTERNAL)
-    throw DecodeError("unknown status " + std::to_string(c.status));
   c.message = d.str();
+  note_unknown_status(c.status, c.message);
   c.extensions = d.u32();
   if (c.extensions > (kHasState | kHasMetrics | kHasValues))
     throw DecodeError("unknown extension bits");
@@ -446,10 +459,9 @@ ExtReply decode_ext_reply(const uint8_t* data, size_t size) {
   Decoder d(data, size);
   ExtReply r;
   r.status = d.u32();
-  if (r.status > RL_STATUS_INTERNAL)
-    throw DecodeError("unknown status " + std::to_string(r.status));
   r.message = d.str();
   if (r.message.size() >= RL_ERROR_MESSAGE_CAPACITY) throw DecodeError("error message too long");
+  note_unknown_status(r.status, r.message);
   const uint32_t n = d.count(kMaxMetrics);
   for (uint32_t i = 0; i < n; ++i) {
     std::string name = d.str();
@@ -564,14 +576,13 @@ Reply check_reply(const ReplyBytes& c, uint32_t expected_call) {
   if (c.call != expected_call)
     throw DecodeError("reply to call " + std::to_string(c.call) + " where call " +
                       std::to_string(expected_call) + " was expected");
-  if (c.status > RL_STATUS_INTERNAL)
-    throw DecodeError("unknown status " + std::to_string(c.status));
   Reply r;
   r.status = c.status;
   if (r.status == RL_STATUS_OK) return r;
   const void* nul = std::memchr(c.message, '\0', sizeof c.message);
   if (nul == nullptr) throw DecodeError("error message not NUL-terminated");
   r.message.assign(c.message, static_cast<const char*>(nul));
+  note_unknown_status(r.status, r.message);
   return r;
 }
 
