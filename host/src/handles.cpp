@@ -1,3 +1,4 @@
+#include <cstring>
 #include <rl/host/errors.hpp>
 #include <rl/host/handles.hpp>
 #include <rl/host/status.hpp>
@@ -23,14 +24,23 @@ void check_instance(const PluginRef& ref, T* instance) {
   if (instance->destroy != nullptr) instance->destroy(instance);
   throw_problems(ref.library->path(), problems);
 }
+// Like require_ok, but a refusal of the parameters is a ParamsRefused.
+void require_created(rl_status_t status, const rl_error_t& err, const std::string& who) {
+  if (status == RL_STATUS_INVALID_ARGUMENT) {
+    std::string msg(err.message, strnlen(err.message, sizeof err.message));
+    if (msg.empty()) msg = "(no message)";
+    throw ParamsRefused(who + ": create failed (" + status_name(status) + "): " + msg);
+  }
+  require_ok(status, err, who, "create");
+}
 }  // namespace
 
 EnvHandle create_env(const PluginRef& ref, const ParamSet& params, const HostServices& host) {
   rl_env_t* env = nullptr;
   rl_error_t err{};
   const auto* f = ref.library->factory();
-  require_ok(f->create_env(f, ref.descriptor->id, params.c(), host.c(), &env, &err), err, who(ref),
-             "create");
+  require_created(f->create_env(f, ref.descriptor->id, params.c(), host.c(), &env, &err), err,
+                  who(ref));
   if (env == nullptr) throw PluginError(who(ref) + ": create returned no instance");
   check_instance(ref, env);
   return EnvHandle(env);
@@ -41,9 +51,9 @@ AgentHandle create_agent(const PluginRef& ref, const ParamSet& params, const rl_
   rl_agent_t* agent = nullptr;
   rl_error_t err{};
   const auto* f = ref.library->factory();
-  require_ok(
+  require_created(
       f->create_agent(f, ref.descriptor->id, params.c(), &obs, &act, host.c(), seed, &agent, &err),
-      err, who(ref), "create");
+      err, who(ref));
   if (agent == nullptr) throw PluginError(who(ref) + ": create returned no instance");
   check_instance(ref, agent);
   return AgentHandle(agent);

@@ -106,8 +106,12 @@ std::string location(const toml::node& node, const std::string& file) {
   return location(node.source(), file);
 }
 
+bool from_command_line(const toml::source_region& src) {
+  return src.begin.line == 0 || (src.path && *src.path == kCommandLineSource);
+}
+
 std::string location(const toml::source_region& src, const std::string& file) {
-  if (src.begin.line == 0) return file + " (set on the command line)";
+  if (from_command_line(src)) return file + " (set on the command line)";
   return file + ":" + std::to_string(src.begin.line) + ":" + std::to_string(src.begin.column);
 }
 

@@ -23,6 +23,36 @@ double seconds_since(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
+// Where a plugin's parameters come from, for a create that refused them: the
+// scenario's [env.params] / [agent.params] table by file:line (or the [env] /
+// [agent] table when there is none), and which of its values came from --set.
+std::string params_origin(const Scenario& s, const PluginChoice& c) {
+  const toml::node* table = c.params;
+  if (table == nullptr) table = s.root.get(c.section);
+  std::string where = table != nullptr ? location(*table, s.file) : s.file;
+  if (table == nullptr || from_command_line(table->source()))
+    return where + ": [" + c.section + ".params]";
+  where +=
+      ": [" + c.section + (c.params != nullptr ? ".params]" : "] (no [" + c.section + ".params])");
+  std::vector<std::string> set;
+  if (c.params != nullptr)
+    for (const auto& [key, value] : *c.params)
+      if (from_command_line(value.source()))
+        set.push_back(c.section + ".params." + std::string(key.str()));
+  if (!set.empty()) where += ", with " + join(set, ", ") + " (set on the command line)";
+  return where;
+}
+
+// A create refused with RL_STATUS_INVALID_ARGUMENT is a bad scenario.
+template <class F>
+auto created_or_usage(const Scenario& s, const PluginChoice& c, F&& create) {
+  try {
+    return create();
+  } catch (const ParamsRefused& e) {
+    throw UsageError(params_origin(s, c) + ": refused by " + e.what());
+  }
+}
+
 std::string who(const PluginRef& ref) {
   return std::string(kind_name(ref.descriptor->kind)) + " '" + ref.descriptor->id + "'";
 }
@@ -212,7 +242,7 @@ Run::Run(const Scenario& s, Registry& registry, const RunOptions& options)
   env_name_ = who(env_ref_);
   agent_name_ = std::string("agent '") + agent_descriptor.id + "'";
 
-  env_ = create_env(env_ref_, env_params_, env_host_);
+  env_ = created_or_usage(s, s.env, [&] { return create_env(env_ref_, env_params_, env_host_); });
   rl_error_t err{};
   require_ok(env_->observation_space(env_.get(), &obs_space_, &err), err, env_name_,
              "observation_space");
@@ -222,8 +252,10 @@ Run::Run(const Scenario& s, Registry& registry, const RunOptions& options)
   out_.observation_space = describe_space(obs_space_);
   out_.action_space = describe_space(act_space_);
   agent_host_.offer_env_model(env_.get());
-  agent_ =
-      agents_.create(agent_params_, obs_space_, act_space_, agent_host_, derive(s.seed, "agent"));
+  agent_ = created_or_usage(s, s.agent, [&] {
+    return agents_.create(agent_params_, obs_space_, act_space_, agent_host_,
+                          derive(s.seed, "agent"));
+  });
 
   for (const auto& m : episode_metrics(env_.get(), env_name_))
     out_.metric_names.emplace_back(m.name);

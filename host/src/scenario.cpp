@@ -47,7 +47,7 @@ void apply_override(toml::table& root, const Override& o) {
   }
   toml::table parsed;
   try {
-    parsed = toml::parse("v = " + o.value);
+    parsed = toml::parse("v = " + o.value, std::string_view(kCommandLineSource));  // no file:line
   } catch (const toml::parse_error&) {
     parsed = toml::table{{"v", o.value}};  // a bare word: a string
   }

@@ -178,15 +178,90 @@ TEST_CASE("the integer calls check actions and states as the double-valued ones 
   CHECK_FALSE(std::filesystem::exists(dir + "/out2/summary.json"));
 }
 
-TEST_CASE("a plugin's create error is reported with its message") {
+TEST_CASE("a plugin's create refusal of --set parameters is a bad scenario, exit 2") {
   const auto dir = temp_dir("errors_create");
   const auto r = rlhost(
       "run " + scenario(dir, "s", replace(kGood, "plugin = \"random\"", "plugin = \"constant\"")) +
       " --set agent.params.action=[9]");
   INFO(r.output);
-  REQUIRE(r.exit_status == 3);
+  REQUIRE(r.exit_status == 2);
+  REQUIRE_THAT(r.output, Catch::Contains("s.toml (set on the command line): [agent.params]"));
   REQUIRE_THAT(r.output, Catch::Contains("agent 'constant'"));
   REQUIRE_THAT(r.output, Catch::Contains("outside the action space"));
+}
+
+TEST_CASE("a bad layout character refused by create points at env.params by file and line") {
+  const auto dir = temp_dir("errors_create_layout");
+  const auto path =
+      scenario(dir, "s", replace(kGood, "preset = \"lecture3x3\"", "layout = [\"S.Q\", \"..G\"]"));
+  auto r = rlhost("run " + path + " --quiet --out " + dir + "/out");
+  INFO(r.output);
+  CHECK(r.exit_status == 2);
+  CHECK_THAT(r.output, Catch::Contains("s.toml:4:1: [env.params]: refused by environment "
+                                       "'gridworld'"));
+  CHECK_THAT(r.output, Catch::Contains("'Q'"));
+  CHECK_FALSE(std::filesystem::exists(dir + "/out/summary.json"));
+
+  // The file's table is fine; the refused value came from --set.
+  r = rlhost("run " + scenario(dir, "t", kGood) + " --quiet --out " + dir +
+             "/out --set 'env.params.layout=[\"S..\", \".?G\"]'");
+  INFO(r.output);
+  CHECK(r.exit_status == 2);
+  CHECK_THAT(r.output, Catch::Contains("t.toml:4:1: [env.params], with env.params.layout (set on "
+                                       "the command line): refused by environment 'gridworld'"));
+}
+
+TEST_CASE("a decaying epsilon schedule without epsilon_decay is refused with the table's line") {
+  const auto dir = temp_dir("errors_create_epsilon");
+  const auto path = scenario(dir, "s",
+                             replace(kGood, "plugin = \"random\"",
+                                     "plugin = \"q_learning\"\n[agent.params]\n"
+                                     "epsilon_schedule = \"linear\""));
+  auto r = rlhost("run " + path + " --quiet --out " + dir + "/out");
+  INFO(r.output);
+  CHECK(r.exit_status == 2);
+  CHECK_THAT(r.output,
+             Catch::Contains("s.toml:8:1: [agent.params]: refused by agent 'q_learning'"));
+  CHECK_THAT(r.output, Catch::Contains("epsilon_decay"));
+  r = rlhost("run " + path + " --quiet --out " + dir + "/out --set agent.params.epsilon_decay=0.1");
+  INFO(r.output);
+  CHECK(r.exit_status == 0);
+}
+
+TEST_CASE("a policy of the wrong length is refused by create with the table's line") {
+  const auto dir = temp_dir("errors_create_policy");
+  const auto path =
+      scenario(dir, "s",
+               replace(kGood, "plugin = \"random\"",
+                       "plugin = \"policy_evaluation\"\n[agent.params]\npolicy = [0, 1]"));
+  const auto r = rlhost("run " + path + " --quiet --out " + dir + "/out");
+  INFO(r.output);
+  CHECK(r.exit_status == 2);
+  CHECK_THAT(r.output, Catch::Contains("s.toml:8:1: [agent.params]: refused by agent "
+                                       "'policy_evaluation'"));
+}
+
+TEST_CASE("a create failing with another status than invalid argument stays a plugin error") {
+  const auto dir = temp_dir("errors_create_internal");
+  const auto path =
+      scenario(dir, "s",
+               replace(replace(kGood, "[env.params]\npreset = \"lecture3x3\"\n", ""),
+                       "plugin = \"gridworld\"",
+                       "plugin = \"" + kTestPlugins + "/librl_test_create_fails.so\""));
+  const auto r = rlhost("run " + path + " --quiet --out " + dir + "/out");
+  INFO(r.output);
+  CHECK(r.exit_status == 3);
+  CHECK_THAT(r.output, Catch::Contains("create failed (internal): create_fails: the disk is full"));
+}
+
+TEST_CASE("a bad --set value is said to be set on the command line, not at line 1") {
+  const auto dir = temp_dir("errors_set_location");
+  const auto r = rlhost("run " + scenario(dir, "s", kGood) + " --quiet --out " + dir +
+                        "/out --set env.params.slip=2");
+  INFO(r.output);
+  CHECK(r.exit_status == 2);
+  CHECK_THAT(r.output, Catch::Contains("s.toml (set on the command line): env.params.slip = 2"));
+  CHECK_THAT(r.output, !Catch::Contains("s.toml:1:"));
 }
 
 TEST_CASE("bad command lines exit 2 with a message") {

@@ -27,4 +27,13 @@ class PluginError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// create_env or create_agent returned RL_STATUS_INVALID_ARGUMENT: the plugin
+// refused its parameters (or the spaces it was given). The runner turns it
+// into a UsageError naming the scenario's table; elsewhere it stays a
+// PluginError.
+class ParamsRefused : public PluginError {
+ public:
+  using PluginError::PluginError;
+};
+
 }  // namespace rl::host

@@ -50,6 +50,11 @@ class ParamSet {
 ParamSet build_params(const rl_plugin_descriptor_t& descriptor, const toml::table* table,
                       const std::string& section, const std::string& file);
 
+// The source path toml++ records for values parsed from --set KEY=VALUE.
+inline constexpr const char* kCommandLineSource = "<--set>";
+// Whether a node's source is --set (or no file at all).
+bool from_command_line(const toml::source_region& source);
+
 // "file:line:column" of a node, or "file (set on the command line)" for a
 // value from --set.
 std::string location(const toml::node& node, const std::string& file);
