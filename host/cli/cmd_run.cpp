@@ -7,6 +7,7 @@
 #include <rl/host/errors.hpp>
 #include <rl/host/multi_seed.hpp>
 #include <rl/host/results.hpp>
+#include <rl/host/run.hpp>
 #include <rl/host/runner.hpp>
 #include <rl/host/scenario.hpp>
 #include <rl/isolation/isolated_source.hpp>
@@ -20,7 +21,7 @@ namespace {
 const char* const kRunHelp =
     R"(usage: rlhost run SCENARIO.toml [--out DIR] [--seed N | --seeds N] [--set KEY=VALUE]...
                   [--agent FILE.so] [--isolate] [--render[=N]] [--quiet]
-                  [--checkpoint-every N] [--halt-after K]
+                  [--checkpoint-every N] [--halt-after K] [--check-only]
        rlhost run --resume DIR [--halt-after K] [--quiet]
 
 Trains and evaluates as the scenario says, writes DIR (default
@@ -47,6 +48,11 @@ always isolates. A run continued with --resume is isolated as it was started.
   --isolate           run the agent in a sandboxed worker (see above)
   --render[=N]        PNGs of the first N evaluation episodes
   --checkpoint-every N, --resume DIR, --halt-after K   checkpoints (see rlhost --help)
+  --check-only        load both plugins, check every parameter, create both
+                      instances and check the [expect] figure names the host
+                      knows before training (train.metrics.<name> of the
+                      agent only show after it); train nothing, write
+                      nothing, exit 0 (or 2 or 3 as a run would)
   --quiet             no summary on stdout
 )";
 
@@ -86,6 +92,35 @@ int run_one(const host::Scenario& scenario, host::Registry& registry, host::RunO
     std::printf("result    %s -> %s\n", passed ? "PASSED" : "FAILED", out_dir.c_str());
   }
   return passed ? host::kExitPassed : host::kExitExpectationFailed;
+}
+
+// --check-only: everything a run does before its first episode, then stop.
+int check_only(const host::Scenario& scenario, host::Registry& registry,
+               const host::RunOptions& options, bool quiet) {
+  host::RunResult result = host::Run(scenario, registry, options).result();
+  const size_t n = result.metric_names.size();
+  result.train.metric_means.resize(n);
+  result.eval.metric_means.resize(n);
+  host::Scenario known;  // the expectations whose figures exist before training
+  size_t unchecked = 0;
+  for (const auto& e : scenario.expect) {
+    bool env_metric = false;
+    for (const auto& m : result.metric_names)
+      env_metric = env_metric || e.figure == "train.metrics." + m;
+    if (e.figure.rfind("train.metrics.", 0) == 0 && !env_metric)
+      ++unchecked;  // an agent metric: known only once the agent has trained
+    else
+      known.expect.push_back(e);
+  }
+  host::check_expectations(known, result);
+  if (!quiet) {
+    std::printf("check     %s: env %s, agent %s created; %zu expectation(s) checked",
+                scenario.file.c_str(), result.env_id.c_str(), result.agent_id.c_str(),
+                known.expect.size());
+    if (unchecked > 0) std::printf(", %zu agent metric(s) only known after training", unchecked);
+    std::printf("\n");
+  }
+  return host::kExitPassed;
 }
 
 // One run per seed into DIR/seed-<s>/, then DIR/summary.json across seeds.
@@ -167,7 +202,7 @@ int cmd_run(Args& args, const Globals& globals) {
   std::string scenario_path, out_dir, resume_dir;
   std::vector<host::Override> overrides;
   host::RunOptions options;
-  bool quiet = false, fresh_options = false, isolate = false;
+  bool quiet = false, fresh_options = false, isolate = false, check = false;
   while (!args.done()) {
     if (auto v = args.option("--out")) {
       out_dir = *v;
@@ -196,6 +231,8 @@ int cmd_run(Args& args, const Globals& globals) {
       resume_dir = *v;
     } else if (auto v = args.option("--halt-after")) {
       options.halt_after = static_cast<int64_t>(parse_count("--halt-after", *v));
+    } else if (args.flag("--check-only")) {
+      check = true;
     } else if (args.flag("--isolate")) {
       isolate = true;
     } else if (args.flag("--help") || args.flag("-h")) {
@@ -207,7 +244,7 @@ int cmd_run(Args& args, const Globals& globals) {
       throw host::UsageError(
           "run: unknown option '" + args.peek() +
           "' (--out, --seed, --seeds, --set, --agent, --isolate, --render, --checkpoint-every, "
-          "--resume, --halt-after, --quiet)");
+          "--resume, --halt-after, --check-only, --quiet)");
     } else if (scenario_path.empty()) {
       scenario_path = args.next();
     } else {
@@ -216,7 +253,7 @@ int cmd_run(Args& args, const Globals& globals) {
   }
   if (!resume_dir.empty()) {
     if (!scenario_path.empty() || fresh_options || !overrides.empty() || options.agent_override ||
-        options.render_episodes != 0 || options.checkpoint_every != 0)
+        options.render_episodes != 0 || options.checkpoint_every != 0 || check)
       throw host::UsageError(
           "--resume DIR continues the run in DIR as it was started (see "
           "DIR/run.json); give only --halt-after and --quiet beside it");
@@ -232,6 +269,7 @@ int cmd_run(Args& args, const Globals& globals) {
   if (isolate || scenario.isolate_agent)
     options.agent_source = std::make_shared<isolation::IsolatedAgents>(registry.search_path(),
                                                                        isolation::run_limits());
+  if (check) return check_only(scenario, registry, options, quiet);
   if (out_dir.empty())
     out_dir = "runs/" + scenario.name + "-" +
               (scenario.seeds.empty() ? std::to_string(scenario.seed) : std::string("seeds"));

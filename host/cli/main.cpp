@@ -16,7 +16,7 @@ const char* const kUsage = R"(usage: rlhost [--plugin-path DIR]... COMMAND ...
 Commands:
   run SCENARIO.toml [--out DIR] [--seed N | --seeds N] [--set KEY=VALUE]...
                     [--agent FILE.so] [--render[=N]] [--quiet]
-                    [--checkpoint-every N] [--halt-after K]
+                    [--checkpoint-every N] [--halt-after K] [--check-only]
   run --resume DIR [--halt-after K] [--quiet]
       Train and evaluate as the scenario says, write DIR (default
       runs/<scenario-name>-<seed>/) and check the scenario's [expect] table.
@@ -27,6 +27,9 @@ Commands:
       after every N training steps (agent state, counters, episodes so far);
       --resume DIR continues it, and its results equal an uninterrupted run's.
       --halt-after K stops (exit status 4) after writing K checkpoints.
+      --check-only loads both plugins, checks every parameter, creates both
+      instances and checks the [expect] figure names, then exits 0 without
+      training or writing anything.
   list              Every plugin on the plugin path: id, kind, version, file.
   describe ID       A plugin's parameters (type, default, bounds, doc) and spaces.
   check FILE.so     Conformance checks of every plugin in a library.

@@ -283,3 +283,47 @@ TEST_CASE("list and describe show the plugins") {
   REQUIRE_THAT(d.output, Catch::Contains("slip"));
   REQUIRE_THAT(d.output, Catch::Contains("observation space"));
 }
+
+TEST_CASE("run --check-only creates both plugins and exits 0 without training or writing") {
+  const auto dir = temp_dir("errors_check_only");
+  const auto r = rlhost("run " + scenario(dir, "s", kGood) + " --check-only --out " + dir + "/out");
+  INFO(r.output);
+  CHECK(r.exit_status == 0);
+  CHECK_THAT(r.output, Catch::Contains("env gridworld, agent random created"));
+  CHECK_FALSE(std::filesystem::exists(dir + "/out"));
+}
+
+TEST_CASE("run --check-only shows create-time refusals with file:line or the command line") {
+  const auto dir = temp_dir("errors_check_only_refused");
+  const auto path =
+      scenario(dir, "s", replace(kGood, "preset = \"lecture3x3\"", "layout = [\"S.Q\", \"..G\"]"));
+  auto r = rlhost("run " + path + " --check-only --out " + dir + "/out");
+  INFO(r.output);
+  CHECK(r.exit_status == 2);
+  CHECK_THAT(r.output, Catch::Contains("s.toml:4:1: [env.params]: refused by environment"));
+  r = rlhost("run " + scenario(dir, "t", kGood) + " --check-only --out " + dir +
+             "/out --set agent.plugin=q_learning --set agent.params.epsilon_schedule=linear");
+  INFO(r.output);
+  CHECK(r.exit_status == 2);
+  CHECK_THAT(r.output, Catch::Contains("t.toml (set on the command line): [agent.params]: refused "
+                                       "by agent 'q_learning'"));
+  r = rlhost("run " + scenario(dir, "u", kGood) + " --check-only --set env.params.slip=2");
+  INFO(r.output);
+  CHECK(r.exit_status == 2);
+  CHECK_THAT(r.output, Catch::Contains("u.toml (set on the command line): env.params.slip = 2"));
+  CHECK_FALSE(std::filesystem::exists(dir + "/out"));
+}
+
+TEST_CASE("run --check-only checks the expectations' figure names the host knows") {
+  const auto dir = temp_dir("errors_check_only_figures");
+  const std::string with_metric = kGood + "\"eval.metrics.success\" = { min = 0 }\n";
+  auto r = rlhost("run " + scenario(dir, "s", with_metric) + " --check-only");
+  INFO(r.output);
+  CHECK(r.exit_status == 0);
+  const std::string unknown = kGood + "\"eval.metrics.nope\" = { min = 0 }\n";
+  r = rlhost("run " + scenario(dir, "t", unknown) + " --check-only");
+  INFO(r.output);
+  CHECK(r.exit_status == 2);
+  CHECK_THAT(r.output, Catch::Contains("t.toml:16:"));
+  CHECK_THAT(r.output, Catch::Contains("no figure 'eval.metrics.nope'"));
+}

@@ -22,7 +22,9 @@ using EnvHandle = std::unique_ptr<const rl_env_t, EnvDeleter>;
 using AgentHandle = std::unique_ptr<const rl_agent_t, AgentDeleter>;
 
 // Creates an instance of the plugin `ref`; throws PluginError naming the
-// plugin and its file when create fails or returns no instance.
+// plugin and its file when create fails or returns no instance, and its
+// subclass ParamsRefused when create returns RL_STATUS_INVALID_ARGUMENT (the
+// runner reports that as a bad scenario, exit status 2).
 EnvHandle create_env(const PluginRef& ref, const ParamSet& params, const HostServices& host);
 AgentHandle create_agent(const PluginRef& ref, const ParamSet& params, const rl_space_t& obs,
                          const rl_space_t& act, const HostServices& host, uint64_t seed);
