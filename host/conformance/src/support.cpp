@@ -8,7 +8,6 @@
 #include <rl/host/calls.hpp>
 #include <rl/host/status.hpp>
 #include <rl/host/validate.hpp>
-#include <rl/host/version.hpp>
 #include <sstream>
 
 namespace rl::host::check {
@@ -119,34 +118,34 @@ std::vector<rl_model_outcome_t> model_outcomes(uint64_t s, uint64_t a) {
 
 namespace {
 
-rl_status_t model_size(const rl_host_t*, uint64_t* states, uint64_t* actions, rl_error_t*) {
-  *states = CheckHost::kModelStates;
-  *actions = CheckHost::kModelActions;
-  return RL_STATUS_OK;
-}
-
-rl_status_t model_outcomes_c(const rl_host_t*, uint64_t s, uint64_t a, rl_model_outcome_t* out,
-                             size_t capacity, size_t* count, rl_error_t* err) {
-  if (s >= CheckHost::kModelStates || a >= CheckHost::kModelActions) {
-    std::snprintf(err->message, sizeof err->message, "state or action outside the model");
-    return RL_STATUS_INVALID_ARGUMENT;
+// The built-in MDP as the host's model source.
+class BuiltInMdp final : public ModelSource {
+ public:
+  rl_status_t size(uint64_t& states, uint64_t& actions, rl_error_t&) override {
+    states = CheckHost::kModelStates;
+    actions = CheckHost::kModelActions;
+    return RL_STATUS_OK;
   }
-  const auto outcomes = model_outcomes(s, a);
-  *count = outcomes.size();
-  if (capacity < outcomes.size()) return RL_STATUS_BUFFER_TOO_SMALL;
-  std::memcpy(out, outcomes.data(), outcomes.size() * sizeof(rl_model_outcome_t));
-  return RL_STATUS_OK;
-}
+  rl_status_t outcomes(uint64_t s, uint64_t a, std::vector<rl_model_outcome_t>& out,
+                       rl_error_t& err) override {
+    if (s >= CheckHost::kModelStates || a >= CheckHost::kModelActions) {
+      std::snprintf(err.message, sizeof err.message, "state or action outside the model");
+      return RL_STATUS_INVALID_ARGUMENT;
+    }
+    out = model_outcomes(s, a);
+    return RL_STATUS_OK;
+  }
+};
 
 }  // namespace
 
 CheckHost::CheckHost(bool builtin, const rl_env_t* env) : builtin_(builtin), env_(env) {
-  host_.abi_version = RL_ABI_VERSION_INIT;
-  host_.name = "rlhost check";
-  host_.version = kVersion;
-  host_.host_data = this;
-  host_.get_extension = &get_extension;
-  host_.log = &log;
+  static BuiltInMdp builtin_mdp;
+  services_.set_log_sink({});
+  if (builtin_)
+    services_.offer_model(&builtin_mdp);
+  else if (env_)
+    services_.offer_env_model(env_);
 }
 
 std::string CheckHost::model_text() const {
@@ -154,33 +153,5 @@ std::string CheckHost::model_text() const {
   if (env_) return std::string("the model of env '") + env_->descriptor->id + "'";
   return "no model";
 }
-
-static const rl_env_tabular_model_t* env_model(const rl_env_t* env) {
-  return find_extension<rl_env_tabular_model_t>(*env);
-}
-
-rl_status_t CheckHost::env_size(const rl_host_t* host, uint64_t* s, uint64_t* a, rl_error_t* err) {
-  const auto* self = static_cast<const CheckHost*>(host->host_data);
-  return env_model(self->env_)->size(self->env_, s, a, err);
-}
-
-rl_status_t CheckHost::env_outcomes(const rl_host_t* host, uint64_t s, uint64_t a,
-                                    rl_model_outcome_t* out, size_t capacity, size_t* count,
-                                    rl_error_t* err) {
-  const auto* self = static_cast<const CheckHost*>(host->host_data);
-  return env_model(self->env_)->outcomes(self->env_, s, a, out, capacity, count, err);
-}
-
-const void* CheckHost::get_extension(const rl_host_t* host, const char* id) {
-  static constexpr rl_host_env_model_t kBuiltIn{&model_size, &model_outcomes_c};
-  static constexpr rl_host_env_model_t kForward{&env_size, &env_outcomes};
-  const auto* self = static_cast<const CheckHost*>(host->host_data);
-  if (id == nullptr || std::strcmp(id, RL_HOST_EXT_ENV_MODEL) != 0) return nullptr;
-  if (self->builtin_) return &kBuiltIn;
-  if (self->env_) return &kForward;
-  return nullptr;
-}
-
-void CheckHost::log(const rl_host_t*, uint32_t, const char*) {}  // the report says enough
 
 }  // namespace rl::host::check

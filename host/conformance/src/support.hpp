@@ -7,6 +7,7 @@
 
 #include <rl/host/calls.hpp>
 #include <rl/host/check.hpp>
+#include <rl/host/host_services.hpp>
 #include <rl/host/params.hpp>
 #include <rl/sdk/random.hpp>
 #include <rl/sdk/streams.hpp>
@@ -39,10 +40,11 @@ bool same_bits(const std::vector<double>& a, const std::vector<double>& b);
 // "[0.5, 1, -2]".
 std::string values_text(const std::vector<double>& v);
 
-// The rl_host_t the checker hands to instances. It may offer
-// RL_HOST_EXT_ENV_MODEL: for a built-in MDP of kModelStates states and
-// kModelActions actions (a slippery chain, see support.cpp), or forwarded
-// to an environment instance's RL_EXT_ENV_TABULAR_MODEL.
+// The rl_host_t the checker hands to instances: a HostServices named
+// "rlhost check" that drops what plugins log (the report says enough). It
+// may offer RL_HOST_EXT_ENV_MODEL: for a built-in MDP of kModelStates
+// states and kModelActions actions (a slippery chain, see support.cpp), or
+// an environment instance's RL_EXT_ENV_TABULAR_MODEL.
 class CheckHost {
  public:
   static constexpr uint64_t kModelStates = 6;
@@ -53,20 +55,14 @@ class CheckHost {
   static CheckHost with_env_model(const rl_env_t* env) { return CheckHost(false, env); }
   CheckHost(const CheckHost& other) : CheckHost(other.builtin_, other.env_) {}
   CheckHost& operator=(const CheckHost&) = delete;
-  const rl_host_t* c() const { return &host_; }
-  bool offers_model() const { return builtin_ || env_ != nullptr; }
+  const rl_host_t* c() const { return services_.c(); }
+  bool offers_model() const { return services_.offers_model(); }
   // "the built-in 6-state MDP" or "the model of env 'gridworld'".
   std::string model_text() const;
 
  private:
   CheckHost(bool builtin, const rl_env_t* env);
-  static const void* get_extension(const rl_host_t* host, const char* id);
-  static void log(const rl_host_t* host, uint32_t level, const char* message);
-  static rl_status_t env_size(const rl_host_t* host, uint64_t* s, uint64_t* a, rl_error_t* err);
-  static rl_status_t env_outcomes(const rl_host_t* host, uint64_t s, uint64_t a,
-                                  rl_model_outcome_t* out, size_t capacity, size_t* count,
-                                  rl_error_t* err);
-  rl_host_t host_{};
+  HostServices services_{"rlhost check"};
   bool builtin_;
   const rl_env_t* env_;
 };
