@@ -1,15 +1,16 @@
-// The rl_host_t handed to plugins in tests that need what the host's
-// rl::host::HostServices cannot give on its own: a tabular model with no
-// environment behind it (an MDP written in the test, a model that fails on
-// purpose) and the plugin's log kept for the test to read. Where the model
-// comes from a real environment, use HostServices::offer_env_model (as
-// rl::test::Session does).
+// The rl_host_t handed to plugins in tests that serve a tabular model with
+// no environment behind it (an MDP written in the test, a model that fails
+// on purpose) and keep the plugins' log for the test to read: the host's
+// rl::host::HostServices, named "rl-test", over a model source made of the
+// fields below. Where the model comes from a real environment, use
+// HostServices::offer_env_model (as rl::test::Session does).
 #pragma once
 
 #include <rl/plugin.h>
 
 #include <cstdint>
 #include <functional>
+#include <rl/host/host_services.hpp>
 #include <rl/sdk/host.hpp>
 #include <string>
 #include <vector>
@@ -28,8 +29,8 @@ class TestHost {
   TestHost(const TestHost&) = delete;
   TestHost& operator=(const TestHost&) = delete;
 
-  const rl_host_t* c() const { return &host_; }
-  sdk::Host sdk() const { return sdk::Host(&host_); }
+  const rl_host_t* c() const { return services_.c(); }
+  sdk::Host sdk() const { return sdk::Host(services_.c()); }
 
   uint64_t states = 0, actions = 0;
   Model outcomes;
@@ -41,14 +42,19 @@ class TestHost {
   std::vector<std::string> log;
 
  private:
-  static TestHost& of(const rl_host_t* host);
-  static const void* get_extension(const rl_host_t* host, const char* id);
-  static void log_message(const rl_host_t* host, uint32_t level, const char* message);
-  static rl_status_t model_size(const rl_host_t* host, uint64_t* s, uint64_t* a, rl_error_t* err);
-  static rl_status_t model_outcomes(const rl_host_t* host, uint64_t s, uint64_t a,
-                                    rl_model_outcome_t* out, size_t capacity, size_t* count,
-                                    rl_error_t* err);
-  rl_host_t host_{};
+  // The fields above as HostServices' model source.
+  class Source final : public host::ModelSource {
+   public:
+    explicit Source(TestHost& owner) : owner_(owner) {}
+    bool available() const override { return static_cast<bool>(owner_.outcomes); }
+    rl_status_t size(uint64_t& states, uint64_t& actions, rl_error_t& err) override;
+    rl_status_t outcomes(uint64_t state, uint64_t action, Outcomes& out, rl_error_t& err) override;
+
+   private:
+    TestHost& owner_;
+  };
+  Source source_{*this};
+  host::HostServices services_{"rl-test", "0"};
 };
 
 // One outcome of a tabular model.
