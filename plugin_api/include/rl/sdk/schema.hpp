@@ -191,12 +191,6 @@ constexpr bool same_text(const char* a, const char* b) {
   }
   return *a == *b;
 }
-constexpr size_t count_choices(const char* const* choices) {
-  size_t n = 0;
-  if (choices != nullptr)
-    while (choices[n] != nullptr) ++n;
-  return n;
-}
 
 inline std::string toml_string(std::string_view s);
 inline std::string toml_real(double x);
@@ -239,6 +233,12 @@ class Param {
   constexpr Param choices(const char* const* names) const {
     Param p = *this;
     p.choices_ = names;
+    // Counted here, and `has_choices_` kept, so that no constant expression
+    // compares the array's address with NULL (which GCC cannot evaluate for
+    // an inline variable under -fsanitize=undefined).
+    p.has_choices_ = true;
+    p.choice_count_ = 0;
+    while (names[p.choice_count_] != nullptr) ++p.choice_count_;
     return p;
   }
   constexpr Param doc(const char* text) const {
@@ -259,12 +259,10 @@ class Param {
       return SchemaProblem::BoundsOnNonNumber;
     if ((flags_ & RL_PARAM_HAS_MIN) && (flags_ & RL_PARAM_HAS_MAX) && !(min_ <= max_))
       return SchemaProblem::MinAboveMax;
-    if (choices_ != nullptr && Kind::type != RL_PARAM_STRING)
-      return SchemaProblem::ChoicesOnNonString;
+    if (has_choices_ && Kind::type != RL_PARAM_STRING) return SchemaProblem::ChoicesOnNonString;
     if constexpr (std::is_enum_v<Value>)
-      if (choices_ == nullptr) return SchemaProblem::EnumWithoutChoices;
-    if (choices_ != nullptr && detail::count_choices(choices_) == 0)
-      return SchemaProblem::EmptyChoices;
+      if (!has_choices_) return SchemaProblem::EnumWithoutChoices;
+    if (has_choices_ && choice_count_ == 0) return SchemaProblem::EmptyChoices;
     if (has_default_) {
       if constexpr (Kind::type == RL_PARAM_INT || Kind::type == RL_PARAM_REAL) {
         if (!in_bounds(static_cast<double>(default_))) return SchemaProblem::DefaultOutOfBounds;
@@ -273,11 +271,10 @@ class Param {
           if (!in_bounds(static_cast<double>(default_.items[i])))
             return SchemaProblem::DefaultOutOfBounds;
       } else if constexpr (std::is_enum_v<Value>) {
-        if (static_cast<size_t>(default_) >= detail::count_choices(choices_))
-          return SchemaProblem::DefaultNotAChoice;
+        if (static_cast<size_t>(default_) >= choice_count_) return SchemaProblem::DefaultNotAChoice;
       } else if constexpr (Kind::type == RL_PARAM_STRING) {
         if (default_ == nullptr) return SchemaProblem::DefaultNotAChoice;
-        if (choices_ != nullptr && !is_choice(default_)) return SchemaProblem::DefaultNotAChoice;
+        if (has_choices_ && !is_choice(default_)) return SchemaProblem::DefaultNotAChoice;
       }
     }
     return SchemaProblem::None;
@@ -360,10 +357,10 @@ class Param {
     } else if constexpr (Kind::type == RL_PARAM_REAL) {
       check_bounds(plugin, v, format_number(v));
     } else if constexpr (std::is_enum_v<Value>) {
-      if (static_cast<size_t>(v) >= detail::count_choices(choices_))
+      if (static_cast<size_t>(v) >= choice_count_)
         bad_param(plugin, name_, std::to_string(static_cast<long long>(v)), "not a known value");
     } else if constexpr (Kind::type == RL_PARAM_STRING) {
-      if (choices_ != nullptr && !is_choice(v.c_str())) bad_choice(plugin, v);
+      if (has_choices_ && !is_choice(v.c_str())) bad_choice(plugin, v);
     } else if constexpr (Kind::type == RL_PARAM_INT_LIST) {
       for (auto x : v) check_bounds(plugin, static_cast<double>(x), std::to_string(x));
     } else if constexpr (std::is_same_v<Value, RealMatrix>) {
@@ -449,6 +446,8 @@ class Param {
   uint32_t flags_ = 0;
   double min_ = 0, max_ = 0;
   const char* const* choices_ = nullptr;
+  bool has_choices_ = false;
+  size_t choice_count_ = 0;
   const char* doc_ = nullptr;
 };
 
