@@ -158,7 +158,7 @@ TEST_CASE("every broken plugin is refused by run and check and describe naming i
   }
 }
 
-TEST_CASE("every broken submission gets a load_error or runtime_error verdict naming it") {
+TEST_CASE("grade: every broken submission gets a load_error or runtime_error verdict naming it") {
   for (const Mistake& m : kMistakes) {
     if (!(m.seen & kGrade)) continue;
     DYNAMIC_SECTION(m.name) {
