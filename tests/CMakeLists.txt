@@ -36,7 +36,7 @@ endfunction()
 # (#include <support/...>).
 add_library(rl_test_support STATIC
   support/checkpoint.cpp support/episodes.cpp support/param_builder.cpp support/plugins.cpp
-  support/test_host.cpp)
+  support/play.cpp support/test_host.cpp)
 add_library(rl::test_support ALIAS rl_test_support)
 target_include_directories(rl_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rl_test_support PUBLIC rl::host)

@@ -42,7 +42,7 @@ struct Subject {
   Subject(bool isolate, const iso_test::Corridor& env) {
     Params p;
     const rl_params_t params = p.view();
-    const rl_space_t obs = env.observation_space(), act = iso_test::Corridor::action_space();
+    const rl_space_t obs = env.observation_space_c(), act = iso_test::Corridor::action_space_c();
     if (isolate) {
       rl::isolation::AgentSpec spec;
       spec.plugin_path = kPlugin;
@@ -103,7 +103,7 @@ void BM_QLearningSteps(benchmark::State& state) {
   uint64_t steps = 0;
   for (auto _ : state) {
     const auto r = iso_test::run(s.agent, env, 1, 200, true);
-    if (r.status != RL_STATUS_OK) return state.SkipWithError(r.message.c_str());
+    if (!r.ok) return state.SkipWithError(r.message.c_str());
     steps += r.steps;
   }
   state.counters["steps/s"] =

@@ -1,92 +1,73 @@
-// A tiny discrete environment and the loop that drives an agent through
-// rl_agent_t, the way the host's runner does.
+// A tiny discrete environment, and its episodes with an agent (in process or
+// isolated) played by the host's own episode loop (rl::test::Episodes).
 #pragma once
 
 #include <rl/plugin.h>
 
 #include <cstdint>
+#include <rl/host/errors.hpp>
+#include <rl/sdk.hpp>
 #include <string>
+#include <support/play.hpp>
 #include <vector>
 
 namespace iso_test {
 
 // A corridor of `length` cells: start in cell 0, action 1 moves right and
-// action 0 left (walls hold); reaching the last cell pays 1 and ends.
-struct Corridor {
+// action 0 left (walls hold); reaching the last cell pays 1 and ends. It
+// keeps every action it was given, in order.
+class Corridor : public rl::sdk::Env {
+ public:
   uint64_t length = 8;
-  uint64_t cell = 0;
-  double reset() { return static_cast<double>(cell = 0); }
-  double step(double action, double& reward, bool& terminated) {
-    if (action >= 1.0)
-      ++cell;
-    else if (cell > 0)
-      --cell;
-    terminated = cell + 1 == length;
-    reward = terminated ? 1.0 : 0.0;
-    return static_cast<double>(cell);
+  std::vector<double> actions;
+
+  rl::sdk::Space observation_space() const override { return rl::sdk::Space::discrete(length); }
+  rl::sdk::Space action_space() const override { return rl::sdk::Space::discrete(2); }
+  void reset(uint64_t, std::span<double> obs) override { obs[0] = static_cast<double>(cell_ = 0); }
+  rl::sdk::StepResult step(std::span<const double> action, std::span<double> obs) override {
+    actions.push_back(action[0]);
+    if (action[0] >= 1.0)
+      ++cell_;
+    else if (cell_ > 0)
+      --cell_;
+    obs[0] = static_cast<double>(cell_);
+    const bool terminated = cell_ + 1 == length;
+    return {terminated ? 1.0 : 0.0, terminated, false};
   }
-  rl_space_t observation_space() const {
-    rl_space_t s{};
-    s.kind = RL_SPACE_DISCRETE;
-    s.n = length;
-    s.size = 1;
-    return s;
-  }
-  static rl_space_t action_space() {
-    rl_space_t s{};
-    s.kind = RL_SPACE_DISCRETE;
-    s.n = 2;
-    s.size = 1;
-    return s;
-  }
+  rl_space_t observation_space_c() const { return observation_space().to_c(); }
+  static rl_space_t action_space_c() { return rl::sdk::Space::discrete(2).to_c(); }
+
+ private:
+  uint64_t cell_ = 0;
 };
 
 struct RunResult {
-  rl_status_t status = RL_STATUS_OK;
-  std::string message;  // of the first failed call
+  bool ok = true;
+  std::string message;  // the host's error, when a call failed
   uint64_t steps = 0;
   std::vector<double> returns;  // one per finished episode
   std::vector<double> actions;  // every action taken, in order
 };
 
 // Runs `episodes` episodes (training when `training`), at most `max_steps`
-// each; stops at the first failed call.
+// each, seed 1; stops at the first failed call.
 inline RunResult run(const rl_agent_t* agent, Corridor& env, int episodes, int max_steps,
                      bool training) {
   RunResult r;
-  rl_error_t err{};
-  auto failed = [&](rl_status_t st) {
-    if (st == RL_STATUS_OK) return false;
-    r.status = st;
-    r.message = err.message;
-    return true;
-  };
-  for (int e = 0; e < episodes; ++e) {
-    if (failed(agent->begin_episode(agent, training, &err))) return r;
-    double obs = env.reset(), ret = 0;
-    uint32_t reason = RL_EPISODE_TIME_LIMIT;
-    for (int t = 0; t < max_steps; ++t) {
-      double action = -1;
-      if (failed(agent->act(agent, &obs, 1, training, &action, 1, &err))) return r;
-      r.actions.push_back(action);
-      double reward = 0;
-      bool terminated = false;
-      const double next = env.step(action, reward, terminated);
-      ++r.steps;
-      ret += reward;
-      if (training) {
-        const rl_transition_t tr{&action, 1, reward, &next, 1, terminated, 0, {}};
-        if (failed(agent->observe(agent, &tr, &err))) return r;
-      }
-      obs = next;
-      if (terminated) {
-        reason = RL_EPISODE_TERMINATED;
-        break;
-      }
+  env.actions.clear();
+  const rl::host::EnvHandle env_c = rl::test::borrowed(env);
+  rl::test::Episodes play(env_c.get(), agent, 1);
+  try {
+    for (int e = 0; e < episodes; ++e) {
+      const auto rec = training ? play.train(1, max_steps).at(0) : play.run(false, e, max_steps);
+      r.steps += static_cast<uint64_t>(rec.steps);
+      r.returns.push_back(rec.episode_return);
     }
-    if (failed(agent->end_episode(agent, reason, &err))) return r;
-    r.returns.push_back(ret);
+  } catch (const rl::host::PluginError& e) {
+    r.ok = false;
+    r.message = e.what();
   }
+  r.actions = env.actions;
   return r;
 }
 

@@ -108,9 +108,9 @@ void require_next_agent_runs() {
   env.length = 5;
   const auto train = iso_test::run(good->agent(), env, 30, 50, true);
   INFO(train.message);
-  REQUIRE(train.status == RL_STATUS_OK);
+  REQUIRE(train.ok);
   const auto eval = iso_test::run(good->agent(), env, 1, 50, false);
-  REQUIRE(eval.status == RL_STATUS_OK);
+  REQUIRE(eval.ok);
   CHECK(eval.returns == std::vector<double>{1.0});
   CHECK(eval.steps == env.length - 1);
   good->close();
@@ -126,13 +126,14 @@ Outcome run_faulty(const std::string& so, const char* id, Params params, Verdict
     iso_test::Corridor env;
     const auto r = iso_test::run(agent->agent(), env, 2, 10, true);  // faults come after 3 acts
     if (expected != Verdict::ok) {
-      CHECK(r.status == RL_STATUS_INTERNAL);
+      CHECK_FALSE(r.ok);
+      CHECK(r.message.find("(internal)") != std::string::npos);
       CHECK(r.message.find(std::string(verdict_name(expected))) != std::string::npos);
       // Every later call fails at once, without waiting on the dead worker.
       rl_error_t err{};
       CHECK(agent->agent()->begin_episode(agent->agent(), 1, &err) == RL_STATUS_INTERNAL);
     } else {
-      CHECK(r.status == RL_STATUS_OK);
+      CHECK(r.ok);
     }
   }
   agent->close();
@@ -155,7 +156,7 @@ TEST_CASE("isolation: a well-behaved agent gives exactly what it gives in proces
   const rl_plugin_factory_t* factory = good.factory();
   Params p = q_params();
   const rl_params_t params = p.view();
-  const rl_space_t obs = env.observation_space(), act = iso_test::Corridor::action_space();
+  const rl_space_t obs = env.observation_space_c(), act = iso_test::Corridor::action_space_c();
   rl_agent_t* local = nullptr;
   rl_error_t err{};
   REQUIRE(factory->create_agent(factory, "q_learning", &params, &obs, &act, nullptr, 42, &local,
@@ -168,7 +169,7 @@ TEST_CASE("isolation: a well-behaved agent gives exactly what it gives in proces
   REQUIRE(isolated->agent() != nullptr);
   CHECK(std::string(isolated->agent()->descriptor->id) == "q_learning");
   const auto out = iso_test::run(isolated->agent(), env, 20, 30, true);
-  REQUIRE(out.status == RL_STATUS_OK);
+  REQUIRE(out.ok);
   CHECK(out.actions == in_process.actions);
   CHECK(out.returns == in_process.returns);
   isolated->close();
@@ -200,7 +201,7 @@ TEST_CASE("isolation: the agent's own errors pass through and the worker keeps s
   CHECK(std::string(err.message).find("outside an episode") != std::string::npos);
   CHECK(agent->alive());
   iso_test::Corridor env;
-  CHECK(iso_test::run(a, env, 3, 20, true).status == RL_STATUS_OK);
+  CHECK(iso_test::run(a, env, 3, 20, true).ok);
   agent->close();
   CHECK(agent->outcome().verdict == Verdict::ok);
 }
@@ -237,14 +238,14 @@ TEST_CASE("isolation: checkpoints and training metrics cross the boundary") {
   REQUIRE(state != nullptr);
   REQUIRE(metrics != nullptr);
   CHECK(a->get_extension(a, RL_EXT_AGENT_TABULAR_VALUES) == nullptr);
-  REQUIRE(iso_test::run(a, env, 10, 30, true).status == RL_STATUS_OK);
+  REQUIRE(iso_test::run(a, env, 10, 30, true).ok);
   std::string saved;
   const rl_ostream_t out{&saved, &append};
   rl_error_t err{};
   REQUIRE(state->save(a, &out, &err) == RL_STATUS_OK);
   CHECK(saved.size() > 5 * 2 * sizeof(double));
   const auto continued = iso_test::run(a, env, 10, 30, true);
-  REQUIRE(continued.status == RL_STATUS_OK);
+  REQUIRE(continued.ok);
 
   rl_metric_t m[2];
   size_t count = 0;
@@ -264,7 +265,7 @@ TEST_CASE("isolation: checkpoints and training metrics cross the boundary") {
   const rl_istream_t in{&reader, &take};
   REQUIRE(state_b->load(b, &in, &err) == RL_STATUS_OK);
   const auto resumed = iso_test::run(b, env, 10, 30, true);
-  REQUIRE(resumed.status == RL_STATUS_OK);
+  REQUIRE(resumed.ok);
   CHECK(resumed.actions == continued.actions);
   // A corrupt checkpoint is the agent's error, not a crash.
   StringReader bad{"short"};

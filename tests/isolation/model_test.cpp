@@ -107,7 +107,7 @@ TEST_CASE(
     CHECK(t.values.back() == 0);
     iso_test::Corridor walk;
     const auto run = iso_test::run(a, walk, 3, 30, false);
-    REQUIRE(run.status == RL_STATUS_OK);
+    REQUIRE(run.ok);
     CHECK(run.returns == std::vector<double>{1, 1, 1});
     CHECK(run.steps == 3 * (env.length - 1));
     // A buffer of the wrong length is the caller's error.
@@ -196,7 +196,7 @@ TEST_CASE("isolation: an agent that does not plan runs even when the model canno
     auto agent = spawn(plugin("iso_good"), "q_learning", q, 1, short_limits(), model->c());
     REQUIRE(agent->agent() != nullptr);
     iso_test::Corridor env;
-    CHECK(iso_test::run(agent->agent(), env, 3, 50, true).status == RL_STATUS_OK);
+    CHECK(iso_test::run(agent->agent(), env, 3, 50, true).ok);
     agent->close();
     CHECK(agent->outcome().verdict == Verdict::ok);
   }
@@ -290,6 +290,6 @@ TEST_CASE("isolation: tabular values are checked: NaN or out-of-space greedy act
     CHECK_FALSE(agent->alive());
     // Every later call fails at once.
     iso_test::Corridor env;
-    CHECK(iso_test::run(a, env, 1, 5, false).status == RL_STATUS_INTERNAL);
+    CHECK(!iso_test::run(a, env, 1, 5, false).ok);
   }
 }

@@ -78,8 +78,8 @@ inline std::unique_ptr<IsolatedAgent> spawn(const std::string& so, const char* i
   spec.plugin_path = so;
   spec.agent_id = id;
   spec.params = params.view();
-  spec.observation_space = env.observation_space();
-  spec.action_space = Corridor::action_space();
+  spec.observation_space = env.observation_space_c();
+  spec.action_space = Corridor::action_space_c();
   spec.seed = seed;
   spec.limits = limits;
   spec.worker_path = kWorker;

@@ -4,10 +4,10 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <string>
+#include <support/play.hpp>
 #include <vector>
 
 #include "actor_critic.hpp"
-#include "driver.hpp"
 #include "point_mass.hpp"
 
 using rl::pg::ActorCritic;

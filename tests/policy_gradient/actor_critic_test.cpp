@@ -8,11 +8,11 @@
 #include <catch2/catch.hpp>
 #include <string>
 #include <support/checkpoint.hpp>
+#include <support/play.hpp>
 #include <support/plugins.hpp>
 
 #include "bandit.hpp"
 #include "cartpole.hpp"
-#include "driver.hpp"
 #include "param_list.hpp"
 #include "point_mass.hpp"
 

@@ -67,6 +67,12 @@ double mean_return(const std::vector<EpisodeRecord>& episodes) {
   return episodes.empty() ? 0.0 : total / static_cast<double>(episodes.size());
 }
 
+std::vector<double> returns(const std::vector<EpisodeRecord>& episodes) {
+  std::vector<double> out;
+  for (const auto& e : episodes) out.push_back(e.episode_return);
+  return out;
+}
+
 double mean_metric(const std::vector<EpisodeRecord>& episodes, int index) {
   double total = 0;
   for (const auto& e : episodes) total += e.metrics.at(static_cast<size_t>(index));

@@ -42,6 +42,8 @@ class Episodes {
   std::vector<EpisodeRecord> train_steps(int64_t steps, int64_t max_steps);
   // Evaluation episodes 0 .. episodes-1.
   std::vector<EpisodeRecord> evaluate(int64_t episodes, int64_t max_steps);
+  // The next training episode is number `index` (a run resumed there).
+  void continue_from(int64_t index) { next_training_ = index; }
 
   const host::EpisodeRunner& runner() const { return runner_; }
   // The index of the env's metric `name` in EpisodeRecord::metrics, or -1.
@@ -74,6 +76,8 @@ class Session {
 };
 
 double mean_return(const std::vector<EpisodeRecord>& episodes);
+// Each episode's return, in order.
+std::vector<double> returns(const std::vector<EpisodeRecord>& episodes);
 // The mean of metric `index` (see Episodes::metric) over the episodes.
 double mean_metric(const std::vector<EpisodeRecord>& episodes, int index);
 

@@ -146,28 +146,8 @@ TEST_CASE("tabular: Q-learning and value iteration run through the C ABI and agr
   rl_error_t err{};
   MdpEnv env(mdp, 0);
   // Budget: 500 training episodes of at most 50 steps, seed 3.
-  for (uint64_t k = 0; k < 500; ++k) {
-    REQUIRE(a->begin_episode(a, 1, &err) == RL_STATUS_OK);
-    double o = static_cast<double>(env.reset(k));
-    for (int t = 0; t < 50; ++t) {
-      double action = -1;
-      REQUIRE(a->act(a, &o, 1, 1, &action, 1, &err) == RL_STATUS_OK);
-      const auto& out = env.step(static_cast<uint64_t>(action));
-      double next = static_cast<double>(out.next_state);
-      rl_transition_t tr{};
-      tr.action = &action;
-      tr.action_length = 1;
-      tr.reward = out.reward;
-      tr.next_observation = &next;
-      tr.observation_length = 1;
-      tr.terminated = out.terminal;
-      tr.truncated = !out.terminal && t == 49;
-      REQUIRE(a->observe(a, &tr, &err) == RL_STATUS_OK);
-      o = next;
-      if (out.terminal) break;
-    }
-    REQUIRE(a->end_episode(a, RL_EPISODE_TERMINATED, &err) == RL_STATUS_OK);
-  }
+  const rl::host::EnvHandle env_c = rl::test::borrowed(env);
+  rl::test::Episodes(env_c.get(), a, 3).train(500, 50);
 
   auto greedy = [&](rl_agent_t* agent) {
     const auto* values = static_cast<const rl_agent_tabular_values_t*>(

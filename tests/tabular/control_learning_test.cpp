@@ -79,7 +79,7 @@ TEST_CASE("tabular: control agents learn the shortest paths of a deterministic g
       if (std::string(id) != "monte_carlo") p.real("alpha", 0.5);
       auto agent = make(id, p, seed, mdp.states, mdp.actions);
       MdpEnv env(mdp, kStart);
-      for (uint64_t k = 0; k < 400; ++k) run_episode(*agent, env, 1000 * seed + k, true, 100);
+      rl::test::train(env, *agent, seed, 400, 100);
 
       // TD bootstraps, so every state's greedy action must be optimal. MC
       // learns only from the returns of the episodes it generates, averaged
@@ -101,9 +101,9 @@ TEST_CASE("tabular: control agents learn the shortest paths of a deterministic g
         INFO("state " << s << ", greedy action " << greedy[s]);
         CHECK(std::find(best.begin(), best.end(), static_cast<uint64_t>(greedy[s])) != best.end());
       }
-      const Episode e = run_episode(*agent, env, 7, false, 100);
-      CHECK(e.terminated);
-      CHECK(e.ret == -d[kStart]);  // the shortest path: 5 moves
+      const auto e = rl::test::evaluation(env, *agent, 7, 1, 100).at(0);
+      CHECK(static_cast<double>(e.steps) == d[kStart]);  // the shortest path: 5 moves
+      CHECK(e.episode_return == -d[kStart]);
     }
 }
 
@@ -131,7 +131,7 @@ TEST_CASE("tabular: control agents learn to go right on a slippery chain") {
         p.real("initial_q", 1.0);
       auto agent = make(id, p, seed, mdp.states, mdp.actions);
       MdpEnv env(mdp, 0);
-      for (uint64_t k = 0; k < 1000; ++k) run_episode(*agent, env, 5000 * seed + k, true, 100);
+      rl::test::train(env, *agent, seed, 1000, 100);
       const auto greedy = agent->greedy_actions();
       for (uint64_t s = 0; s < 5; ++s) {
         INFO("state " << s);
@@ -169,7 +169,7 @@ TEST_CASE("tabular: Monte Carlo with epsilon = 1 estimates q of the uniform rand
                           .boolean("first_visit", first_visit),
                       11, mdp.states, mdp.actions);
     MdpEnv env(mdp, kStart);
-    for (uint64_t k = 0; k < 40000; ++k) run_episode(*agent, env, k, true, 200);
+    rl::test::train(env, *agent, 11, 40000, 200);
     double worst = 0.0;
     for (uint64_t s = 0; s < n; ++s) {
       if (kLayout[s / 4][s % 4] != '.') continue;

@@ -43,12 +43,10 @@ std::unique_ptr<ControlAgent> agent(const std::string& id, uint64_t seed) {
   return make(id, params_for(id), seed, Space::discrete(5), Space::discrete(2));
 }
 
-std::vector<double> train(ControlAgent& a, uint64_t episodes, uint64_t first_seed) {
+// Training episodes 0 .. episodes-1 of a run with this seed.
+std::vector<double> train(ControlAgent& a, int64_t episodes, uint64_t seed) {
   MdpEnv env(mdp(), 0);
-  std::vector<double> returns;
-  for (uint64_t k = 0; k < episodes; ++k)
-    returns.push_back(run_episode(a, env, first_seed + k, true, 30).ret);
-  return returns;
+  return rl::test::returns(rl::test::train(env, a, seed, episodes, 30));
 }
 
 }  // namespace
@@ -104,7 +102,7 @@ TEST_CASE("tabular: evaluation episodes act greedily and change nothing") {
     train(*a, 50, 0);
     const std::string before = save_bytes(*a);
     MdpEnv env(mdp(), 0);
-    for (uint64_t k = 0; k < 20; ++k) run_episode(*a, env, 500 + k, false, 30);
+    rl::test::evaluation(env, *a, 500, 20, 30);
     CHECK(save_bytes(*a) == before);
   }
 }
@@ -129,11 +127,12 @@ TEST_CASE("tabular: metrics: epsilon follows its schedule, the TD error of the l
 
   const double expected[] = {0.5, 0.25, 0.125, 0.1, 0.1};
   MdpEnv env(mdp(), 0);
+  rl::test::Play play(env, *a, 1);
   for (double eps : expected) {
-    run_episode(*a, env, 1, true, 30);
+    play.episodes().train(1, 30);
     CHECK(a->epsilon() == Approx(eps));
   }
-  run_episode(*a, env, 1, false, 30);  // evaluation does not advance k
+  play.episodes().evaluate(1, 30);  // evaluation does not advance k
   m.clear();
   a->training_metrics(m);
   CHECK(m[2].value == 5);

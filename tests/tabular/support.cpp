@@ -172,45 +172,27 @@ const PluginLib& mc_lib() {
 
 // ------------------------------------------------------------ environment
 
-const rl_model_outcome_t& MdpEnv::step(uint64_t a) {
-  const auto& outcomes = mdp_.at(s_, a);
-  double u = rng_.uniform();
-  for (const auto& o : outcomes) {
-    if (u < o.probability || &o == &outcomes.back()) {
-      s_ = o.next_state;
-      return o;
-    }
-    u -= o.probability;
-  }
-  return outcomes.back();
+rl::sdk::Space MdpEnv::observation_space() const { return rl::sdk::Space::discrete(mdp_.states); }
+rl::sdk::Space MdpEnv::action_space() const { return rl::sdk::Space::discrete(mdp_.actions); }
+
+void MdpEnv::reset(uint64_t seed, std::span<double> obs) {
+  rng_.reseed(seed);
+  obs[0] = static_cast<double>(s_ = start_);
 }
 
-Episode run_episode(rl::sdk::Agent& agent, MdpEnv& env, uint64_t seed, bool training,
-                    uint64_t max_steps) {
-  Episode e;
-  agent.begin_episode(training);
-  double obs = static_cast<double>(env.reset(seed));
-  rl_episode_end_t reason = RL_EPISODE_TIME_LIMIT;
-  while (e.steps < max_steps) {
-    double action = -1;
-    agent.act(std::span<const double>(&obs, 1), training, std::span<double>(&action, 1));
-    const rl_model_outcome_t& o = env.step(static_cast<uint64_t>(action));
-    ++e.steps;
-    e.ret += o.reward;
-    double next = static_cast<double>(o.next_state);
-    const bool truncated = !o.terminal && e.steps == max_steps;
-    if (training)
-      agent.observe({std::span<const double>(&action, 1), o.reward,
-                     std::span<const double>(&next, 1), o.terminal != 0, truncated});
-    obs = next;
-    if (o.terminal) {
-      e.terminated = true;
-      reason = RL_EPISODE_TERMINATED;
+rl::sdk::StepResult MdpEnv::step(std::span<const double> action, std::span<double> obs) {
+  const auto& outcomes = mdp_.at(s_, static_cast<uint64_t>(action[0]));
+  double u = rng_.uniform();
+  const rl_model_outcome_t* o = &outcomes.back();
+  for (const auto& candidate : outcomes) {
+    if (u < candidate.probability) {
+      o = &candidate;
       break;
     }
+    u -= candidate.probability;
   }
-  agent.end_episode(reason);
-  return e;
+  obs[0] = static_cast<double>(s_ = o->next_state);
+  return {o->reward, o->terminal != 0, false};
 }
 
 std::vector<uint64_t> best_actions(const std::vector<double>& q_row, double tolerance) {

@@ -10,6 +10,7 @@
 #include <string>
 #include <support/checkpoint.hpp>
 #include <support/param_builder.hpp>
+#include <support/play.hpp>
 #include <support/test_host.hpp>
 #include <vector>
 
@@ -71,15 +72,15 @@ const PluginLib& mc_lib();
 // so tests cannot use stale names.
 using ParamSet = rl::test::ParamBuilder;
 
-// Samples an MDP's dynamics with rl::sdk::Rng.
-class MdpEnv {
+// Samples an MDP's dynamics with rl::sdk::Rng, as an environment object the
+// host's episode loop plays (rl::test::Play, support/play.hpp).
+class MdpEnv : public rl::sdk::Env {
  public:
   MdpEnv(const TabularMdp& mdp, uint64_t start) : mdp_(mdp), start_(start) {}
-  uint64_t reset(uint64_t seed) {
-    rng_.reseed(seed);
-    return s_ = start_;
-  }
-  const rl_model_outcome_t& step(uint64_t a);
+  rl::sdk::Space observation_space() const override;
+  rl::sdk::Space action_space() const override;
+  void reset(uint64_t seed, std::span<double> obs) override;
+  rl::sdk::StepResult step(std::span<const double> action, std::span<double> obs) override;
 
  private:
   const TabularMdp& mdp_;
@@ -87,17 +88,6 @@ class MdpEnv {
   uint64_t s_ = 0;
   rl::sdk::Rng rng_;
 };
-
-struct Episode {
-  double ret = 0.0;
-  uint64_t steps = 0;
-  bool terminated = false;
-};
-
-// One episode the way the host runs it: training episodes explore and call
-// observe; reaching max_steps marks the last transition truncated (time limit).
-Episode run_episode(rl::sdk::Agent& agent, MdpEnv& env, uint64_t seed, bool training,
-                    uint64_t max_steps);
 
 // The agent's checkpoint bytes, and loading them back.
 using rl::test::load_bytes;

@@ -4,10 +4,9 @@
 #include <cstring>
 #include <pendulum.hpp>
 #include <string>
+#include <support/play.hpp>
 #include <td3.hpp>
 #include <vector>
-
-#include "loop.hpp"
 
 using rl::td3::Config;
 using rl::td3::Td3;
@@ -92,9 +91,9 @@ TEST_CASE("td3: same seed, same run, another seed, another run") {
   auto run = [](uint64_t seed) {
     rl::pendulum::Pendulum env;
     Td3 agent(small_config(), env.observation_space(), env.action_space(), seed);
-    rl::test::run(env, agent, true, 800, 0, 1);
-    const auto eval = rl::test::run(env, agent, false, 0, 2, 1);
-    return std::make_pair(eval.returns, agent.critic_loss());
+    rl::test::train_steps(env, agent, 1, 800);
+    const auto eval = rl::test::evaluation(env, agent, 1, 2);
+    return std::make_pair(rl::test::returns(eval), agent.critic_loss());
   };
   const auto a = run(5), b = run(5), c = run(6);
   CHECK(a.first == b.first);
@@ -105,15 +104,18 @@ TEST_CASE("td3: same seed, same run, another seed, another run") {
 TEST_CASE("td3: a checkpoint between episodes continues exactly as the uninterrupted run") {
   rl::pendulum::Pendulum env;
   Td3 agent(small_config(), env.observation_space(), env.action_space(), 3);
-  rl::test::run(env, agent, true, 600, 0, 9);  // episodes 0..2, past the warm-up
+  rl::test::Play first(env, agent, 9);
+  first.episodes().train_steps(600, rl::test::kNoStepLimit);  // episodes 0..2, past the warm-up
   const std::string bytes = save(agent);
-  const auto rest = rl::test::run(env, agent, true, 400, 0, 9, 3);
+  const auto rest = rl::test::returns(first.episodes().train_steps(400, rl::test::kNoStepLimit));
 
   Td3 resumed(small_config(), env.observation_space(), env.action_space(), 999);
   load(resumed, bytes);
   CHECK(resumed.steps() == 600);
-  const auto rest2 = rl::test::run(env, resumed, true, 400, 0, 9, 3);
-  CHECK(rest.returns == rest2.returns);
+  rl::test::Play second(env, resumed, 9);
+  second.episodes().continue_from(3);
+  const auto rest2 = rl::test::returns(second.episodes().train_steps(400, rl::test::kNoStepLimit));
+  CHECK(rest == rest2);
   CHECK(resumed.actor().parameters() == agent.actor().parameters());
   CHECK(resumed.critic_loss() == agent.critic_loss());
   CHECK(resumed.updates() == agent.updates());
@@ -138,8 +140,8 @@ TEST_CASE("td3: no bootstrap after a terminated step, bootstrap after a truncate
     OneStep terminating(true), truncating(false);
     Td3 t1(c, terminating.observation_space(), terminating.action_space(), 1);
     Td3 t2(c, truncating.observation_space(), truncating.action_space(), 1);
-    rl::test::run(terminating, t1, true, 3000, 0, 1);
-    rl::test::run(truncating, t2, true, 3000, 0, 1);
+    rl::test::train_steps(terminating, t1, 1, 3000);
+    rl::test::train_steps(truncating, t2, 1, 3000);
     INFO("ddpg = " << ddpg);
     CHECK(t1.q1(s, a) == Approx(1.0).margin(0.1));
     CHECK(t2.q1(s, a) == Approx(10.0).margin(1.0));
@@ -149,7 +151,7 @@ TEST_CASE("td3: no bootstrap after a terminated step, bootstrap after a truncate
 TEST_CASE("td3: training metrics name the two losses") {
   rl::pendulum::Pendulum env;
   Td3 agent(small_config(), env.observation_space(), env.action_space(), 2);
-  rl::test::run(env, agent, true, 400, 0, 1);
+  rl::test::train_steps(env, agent, 1, 400);
   std::vector<rl::sdk::Metric> m;
   agent.training_metrics(m);
   REQUIRE(m.size() == 2);

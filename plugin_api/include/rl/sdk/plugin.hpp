@@ -225,10 +225,22 @@ inline void check_length(size_t got, uint64_t want, const char* what) {
     throw_length(got, want, what);
 }
 
+// The object behind an instance: the instance's own (made by create), or the
+// caller's (borrow_env, borrow_agent), which destroy leaves alone.
+struct MaybeDelete {
+  bool owned = true;
+  template <class T>
+  void operator()(T* p) const {
+    if (owned) delete p;
+  }
+};
+template <class T>
+using Owned = std::unique_ptr<T, MaybeDelete>;
+
 template <class T>
 struct EnvBox {
   rl_env_t c;
-  std::unique_ptr<T> impl;
+  Owned<T> impl;
   Space observation_space, action_space;
   rl_space_t observation_c, action_c;
   enum class Phase { Created, Running, Ended } phase = Phase::Created;
@@ -396,25 +408,26 @@ struct EnvBox {
 
   static rl_status_t create(const rl_plugin_descriptor_t* desc, const rl_params_t* params,
                             const rl_host_t* host, rl_env_t** out, rl_error_t* err) {
-    return guard(err, [&] {
-      auto b = std::make_unique<EnvBox>();
-      b->impl = std::make_unique<T>(Params(params), Host(host));
-      b->observation_space = b->impl->observation_space();
-      b->action_space = b->impl->action_space();
-      b->observation_c = b->observation_space.to_c();
-      b->action_c = b->action_space.to_c();
-      b->c = {desc,   b.get(), &destroy,         &observation_space_c, &action_space_c,
-              &reset, &step,   &episode_metrics, &get_extension};
-      *out = &b->c;
-      b.release();
-    });
+    return guard(err, [&] { *out = adopt(desc, Owned<T>(new T(Params(params), Host(host)))); });
+  }
+
+  static rl_env_t* adopt(const rl_plugin_descriptor_t* desc, Owned<T> impl) {
+    auto b = std::make_unique<EnvBox>();
+    b->impl = std::move(impl);
+    b->observation_space = b->impl->observation_space();
+    b->action_space = b->impl->action_space();
+    b->observation_c = b->observation_space.to_c();
+    b->action_c = b->action_space.to_c();
+    b->c = {desc,   b.get(), &destroy,         &observation_space_c, &action_space_c,
+            &reset, &step,   &episode_metrics, &get_extension};
+    return &b.release()->c;
   }
 };
 
 template <class T>
 struct AgentBox {
   rl_agent_t c;
-  std::unique_ptr<T> impl;
+  Owned<T> impl;
   Space observation_space, action_space;
   enum class Phase { Idle, InEpisode, Acted } phase = Phase::Idle;
   bool training = false;
@@ -578,16 +591,19 @@ struct AgentBox {
                             const rl_host_t* host, uint64_t seed, rl_agent_t** out,
                             rl_error_t* err) {
     return guard(err, [&] {
-      auto b = std::make_unique<AgentBox>();
-      b->observation_space = Space::from_c(*observation_space);
-      b->action_space = Space::from_c(*action_space);
-      b->impl = std::make_unique<T>(Params(params), b->observation_space, b->action_space,
-                                    Host(host), seed);
-      b->c = {desc, b.get(),  &destroy,     &begin_episode,
-              &act, &observe, &end_episode, &get_extension};
-      *out = &b->c;
-      b.release();
+      const Space obs = Space::from_c(*observation_space), act = Space::from_c(*action_space);
+      *out = adopt(desc, Owned<T>(new T(Params(params), obs, act, Host(host), seed)), obs, act);
     });
+  }
+
+  static rl_agent_t* adopt(const rl_plugin_descriptor_t* desc, Owned<T> impl,
+                           const Space& observation_space, const Space& action_space) {
+    auto b = std::make_unique<AgentBox>();
+    b->observation_space = observation_space;
+    b->action_space = action_space;
+    b->impl = std::move(impl);
+    b->c = {desc, b.get(), &destroy, &begin_episode, &act, &observe, &end_episode, &get_extension};
+    return &b.release()->c;
   }
 };
 
@@ -614,6 +630,23 @@ constexpr PluginRecord env_plugin(const rl_plugin_descriptor_t* descriptor) {
 template <class T>
 constexpr PluginRecord agent_plugin(const rl_plugin_descriptor_t* descriptor) {
   return {descriptor, nullptr, &detail::AgentBox<T>::create};
+}
+
+// An object the caller made and keeps, not a factory's, as a C instance: for
+// tests and in-process bindings that construct a plugin class directly. The
+// instance behaves exactly as one `create` made (the same call-order checks,
+// the same extensions); its `destroy` leaves the object, which must outlive
+// it. Throws what the object's space calls throw. The agent's spaces must be
+// the ones it was constructed with.
+template <class T>
+rl_env_t* borrow_env(const rl_plugin_descriptor_t* descriptor, T& env) {
+  return detail::EnvBox<T>::adopt(descriptor, detail::Owned<T>(&env, {false}));
+}
+template <class T>
+rl_agent_t* borrow_agent(const rl_plugin_descriptor_t* descriptor, T& agent,
+                         const Space& observation_space, const Space& action_space) {
+  return detail::AgentBox<T>::adopt(descriptor, detail::Owned<T>(&agent, {false}),
+                                    observation_space, action_space);
 }
 
 // The factory over a constant table of records. `c` comes first so that the
