@@ -169,41 +169,48 @@ void decode_space(const std::vector<uint8_t>& bytes, SpaceStorage& out) {
 
 // ------------------------------------------------------------ config
 
-std::vector<uint8_t> encode_config(const Config& c) {
+// Each message's fields are listed once, in a function over an Encoder or a
+// Decoder (the same calls; `C` is const when encoding); what a decoder checks
+// beyond the framing follows in decode_*.
+namespace {
+template <class Io, class C>
+void config_fields(Io& io, C& c) {
+  io.field(c.mode);
+  io.field(c.agent_id);
+  io.field(c.seed);
+  io.field(c.limits);
+  io.field(c.uid);
+  io.field(c.shm_size);
+  io.blob(c.params, kMaxFrame);
+  io.blob(c.observation_space, kMaxFrame);
+  io.blob(c.action_space, kMaxFrame);
+  io.blob(c.env_model, kMaxFrame);
+}
+
+template <class M, class Fields>
+std::vector<uint8_t> encode(const M& m, Fields fields) {
   Encoder e;
-  e.u32(static_cast<uint32_t>(c.mode));
-  e.str(c.agent_id);
-  e.u64(c.seed);
-  e.pod(c.limits);
-  e.u32(c.uid);
-  e.u64(c.shm_size);
-  e.str(reinterpret_cast<const char*>(c.params.data()), c.params.size());
-  e.str(reinterpret_cast<const char*>(c.observation_space.data()), c.observation_space.size());
-  e.str(reinterpret_cast<const char*>(c.action_space.data()), c.action_space.size());
-  e.str(reinterpret_cast<const char*>(c.env_model.data()), c.env_model.size());
+  fields(e, m);
   return e.bytes();
 }
 
-namespace {
-std::vector<uint8_t> blob(Decoder& d) { return d.bytes(kMaxFrame); }
+template <class M, class Fields>
+M decode(const uint8_t* data, size_t size, Fields fields) {
+  Decoder d(data, size);
+  M m;
+  fields(d, m);
+  d.expect_done();
+  return m;
+}
 }  // namespace
 
+std::vector<uint8_t> encode_config(const Config& c) {
+  return encode(c, [](Encoder& e, const Config& m) { config_fields(e, m); });
+}
+
 Config decode_config(const uint8_t* data, size_t size) {
-  Decoder d(data, size);
-  Config c;
-  const uint32_t mode = d.u32();
-  if (mode > 1) throw DecodeError("bad mode");
-  c.mode = static_cast<Mode>(mode);
-  c.agent_id = d.str();
-  c.seed = d.u64();
-  c.limits = d.pod<Limits>();
-  c.uid = d.u32();
-  c.shm_size = d.u64();
-  c.params = blob(d);
-  c.observation_space = blob(d);
-  c.action_space = blob(d);
-  c.env_model = blob(d);
-  d.expect_done();
+  Config c = decode<Config>(data, size, [](Decoder& d, Config& m) { config_fields(d, m); });
+  if (static_cast<uint32_t>(c.mode) > 1) throw DecodeError("bad mode");
   return c;
 }
 
@@ -294,88 +301,45 @@ EnvModel decode_env_model(const uint8_t* data, size_t size) {
 
 std::vector<uint8_t> encode_protections(const std::vector<std::string>& list) {
   Encoder e;
-  e.u32(static_cast<uint32_t>(list.size()));
-  for (const auto& s : list) e.str(s);
+  e.list(list, 256, [&](const std::string& x) { e.field(x); });
   return e.bytes();
 }
 
 std::vector<std::string> decode_protections(const uint8_t* data, size_t size) {
   Decoder d(data, size);
-  std::vector<std::string> out(d.count(256));
-  for (auto& s : out) s = d.str();
+  std::vector<std::string> out;
+  d.list(out, 256, [&](std::string& x) { d.field(x); });
   d.expect_done();
   return out;
 }
 
-std::vector<uint8_t> encode_loaded(const Loaded& l) {
-  Encoder e;
-  e.u32(l.ok);
-  e.str(l.message);
-  e.pod(l.abi_version);
-  e.u32(static_cast<uint32_t>(l.descriptors.size()));
-  for (const auto& di : l.descriptors) {
-    e.pod(di.abi_version);
-    e.str(di.id);
-    e.str(di.name);
-    e.str(di.version);
-    e.str(di.description);
-    e.u32(di.kind);
-    e.u32(static_cast<uint32_t>(di.params.size()));
-    for (const auto& p : di.params) {
-      e.str(p.name);
-      e.u32(p.type);
-      e.u32(p.flags);
-      e.f64(p.min);
-      e.f64(p.max);
-      e.u32(p.has_default);
-      e.str(p.default_value);
-      e.u32(static_cast<uint32_t>(p.choices.size()));
-      for (const auto& c : p.choices) e.str(c);
-      e.str(p.doc);
-    }
-  }
-  return e.bytes();
-}
-
-Loaded decode_loaded(const uint8_t* data, size_t size) {
-  Decoder d(data, size);
-  Loaded l;
-  const uint32_t ok = d.u32();
-  if (ok > 1) throw DecodeError("bad flag");
-  l.ok = ok == 1;
-  l.message = d.str();
-  l.abi_version = d.pod<rl_version_t>();
-  l.descriptors.resize(d.count(4096));
-  for (auto& di : l.descriptors) {
-    di.abi_version = d.pod<rl_version_t>();
-    di.id = d.str();
-    di.name = d.str();
-    di.version = d.str();
-    di.description = d.str();
-    di.kind = d.u32();
-    if (di.kind > RL_PLUGIN_AGENT) throw DecodeError("descriptor of unknown kind");
-    di.params.resize(d.count(4096));
-    for (auto& p : di.params) {
-      p.name = d.str();
-      p.type = d.u32();
-      if (p.type > RL_PARAM_STRING_LIST) throw DecodeError("parameter of unknown type");
-      p.flags = d.u32();
-      p.min = d.f64();
-      p.max = d.f64();
-      const uint32_t has = d.u32();
-      if (has > 1) throw DecodeError("bad flag");
-      p.has_default = has == 1;
-      p.default_value = d.str();
-      p.choices.resize(d.count(4096));
-      for (auto& c : p.choices) c = d.str();
-      p.doc = d.str();
-    }
-  }
-  d.expect_done();
-  return l;
-}
-
 namespace {
+template <class Io, class L>
+void loaded_fields(Io& io, L& l) {
+  io.flag(l.ok);
+  io.field(l.message);
+  io.field(l.abi_version);
+  io.list(l.descriptors, 4096, [&](auto& di) {
+    io.field(di.abi_version);
+    io.field(di.id);
+    io.field(di.name);
+    io.field(di.version);
+    io.field(di.description);
+    io.field(di.kind);
+    io.list(di.params, 4096, [&](auto& p) {
+      io.field(p.name);
+      io.field(p.type);
+      io.field(p.flags);
+      io.field(p.min);
+      io.field(p.max);
+      io.flag(p.has_default);
+      io.field(p.default_value);
+      io.list(p.choices, 4096, [&](auto& c) { io.field(c); });
+      io.field(p.doc);
+    });
+  });
+}
+
 // A status the ABI does not define is the plugin's error, not a breach of
 // the protocol: it means RL_STATUS_INTERNAL (plugin.h), and the message says
 // what came back.
@@ -386,127 +350,110 @@ void note_unknown_status(uint32_t& status, std::string& message) {
   if (message.size() >= RL_ERROR_MESSAGE_CAPACITY) message.resize(RL_ERROR_MESSAGE_CAPACITY - 1);
   status = RL_STATUS_INTERNAL;
 }
+
+template <class Io, class C>
+void created_fields(Io& io, C& c) {
+  io.field(c.status);
+  io.field(c.message);
+  io.field(c.extensions);
+  io.flag(c.asked_for_model);
+}
+
+template <class Io, class R>
+void ext_request_fields(Io& io, R& r) {
+  io.field(r.kind);
+  io.blob(r.data, kMaxState);
+}
+
+template <class Io, class R>
+void ext_reply_fields(Io& io, R& r) {
+  io.field(r.status);
+  io.field(r.message);
+  io.list(r.metrics, kMaxMetrics, [&](auto& m) {
+    io.field(m.first);
+    io.field(m.second);
+  });
+  io.blob(r.data, kMaxState);
+  io.list(r.values, kMaxValues, [&](auto& v) { io.field(v); });
+  io.list(r.greedy, kMaxValues, [&](auto& a) { io.field(a); });
+}
+
+template <class Io, class R>
+void exit_report_fields(Io& io, R& r) {
+  io.flag(r.exited);
+  io.field(r.code);
+  io.field(r.signal);
+  io.field(r.cpu_seconds);
+  io.field(r.peak_rss_bytes);
+  io.field(r.output_bytes);
+  io.flag(r.output_exceeded);
+  io.field(r.violation_syscall);
+  io.field(r.output_tail);
+}
 }  // namespace
 
+std::vector<uint8_t> encode_loaded(const Loaded& l) {
+  return encode(l, [](Encoder& e, const Loaded& m) { loaded_fields(e, m); });
+}
+
+Loaded decode_loaded(const uint8_t* data, size_t size) {
+  Loaded l = decode<Loaded>(data, size, [](Decoder& d, Loaded& m) { loaded_fields(d, m); });
+  for (const auto& di : l.descriptors) {
+    if (di.kind > RL_PLUGIN_AGENT) throw DecodeError("descriptor of unknown kind");
+    for (const auto& p : di.params)
+      if (p.type > RL_PARAM_STRING_LIST) throw DecodeError("parameter of unknown type");
+  }
+  return l;
+}
+
 std::vector<uint8_t> encode_created(const Created& c) {
-  Encoder e;
-  e.u32(c.status);
-  e.str(c.message);
-  e.u32(c.extensions);
-  e.u32(c.asked_for_model);
-  return e.bytes();
+  return encode(c, [](Encoder& e, const Created& m) { created_fields(e, m); });
 }
 
 Created decode_created(const uint8_t* data, size_t size) {
-  Decoder d(data, size);
-  Created c;
-  c.status = d.u32();
-  c.message = d.str();
+  Created c = decode<Created>(data, size, [](Decoder& d, Created& m) { created_fields(d, m); });
   note_unknown_status(c.status, c.message);
-  c.extensions = d.u32();
   if (c.extensions > (kHasState | kHasMetrics | kHasValues))
     throw DecodeError("unknown extension bits");
-  const uint32_t asked = d.u32();
-  if (asked > 1) throw DecodeError("bad flag");
-  c.asked_for_model = asked == 1;
-  d.expect_done();
   return c;
 }
 
-namespace {
-void bytes_out(Encoder& e, const std::vector<uint8_t>& b) {
-  e.str(reinterpret_cast<const char*>(b.data()), b.size());
-}
-std::vector<uint8_t> bytes_in(Decoder& d, uint32_t max) { return d.bytes(max); }
-}  // namespace
-
 std::vector<uint8_t> encode_ext_request(const ExtRequest& r) {
-  Encoder e;
-  e.u32(static_cast<uint32_t>(r.kind));
-  bytes_out(e, r.data);
-  return e.bytes();
+  return encode(r, [](Encoder& e, const ExtRequest& m) { ext_request_fields(e, m); });
 }
 
 ExtRequest decode_ext_request(const uint8_t* data, size_t size) {
-  Decoder d(data, size);
-  ExtRequest r;
-  const uint32_t kind = d.u32();
+  ExtRequest r =
+      decode<ExtRequest>(data, size, [](Decoder& d, ExtRequest& m) { ext_request_fields(d, m); });
+  const auto kind = static_cast<uint32_t>(r.kind);
   if (kind < 1 || kind > 4) throw DecodeError("unknown extension call");
-  r.kind = static_cast<Ext>(kind);
-  r.data = bytes_in(d, kMaxState);
-  d.expect_done();
   return r;
 }
 
 std::vector<uint8_t> encode_ext_reply(const ExtReply& r) {
-  Encoder e;
-  e.u32(r.status);
-  e.str(r.message);
-  e.u32(static_cast<uint32_t>(r.metrics.size()));
-  for (const auto& [name, value] : r.metrics) {
-    e.str(name);
-    e.f64(value);
-  }
-  bytes_out(e, r.data);
-  e.u32(static_cast<uint32_t>(r.values.size()));
-  for (double v : r.values) e.f64(v);
-  e.u32(static_cast<uint32_t>(r.greedy.size()));
-  for (int64_t a : r.greedy) e.pod(a);
-  return e.bytes();
+  return encode(r, [](Encoder& e, const ExtReply& m) { ext_reply_fields(e, m); });
 }
 
 ExtReply decode_ext_reply(const uint8_t* data, size_t size) {
-  Decoder d(data, size);
-  ExtReply r;
-  r.status = d.u32();
-  r.message = d.str();
+  ExtReply r =
+      decode<ExtReply>(data, size, [](Decoder& d, ExtReply& m) { ext_reply_fields(d, m); });
   if (r.message.size() >= RL_ERROR_MESSAGE_CAPACITY) throw DecodeError("error message too long");
   note_unknown_status(r.status, r.message);
-  const uint32_t n = d.count(kMaxMetrics);
-  for (uint32_t i = 0; i < n; ++i) {
-    std::string name = d.str();
+  for (const auto& [name, value] : r.metrics)
     if (name.empty() || name.size() > kMaxMetricName || name.find('\0') != std::string::npos)
       throw DecodeError("metric name empty, too long or with a NUL");
-    r.metrics.emplace_back(std::move(name), d.f64());
-  }
-  r.data = bytes_in(d, kMaxState);
-  const uint32_t states = d.count(kMaxValues);
-  for (uint32_t i = 0; i < states; ++i) r.values.push_back(d.f64());
-  if (d.count(kMaxValues) != states)
+  if (r.values.size() != r.greedy.size())
     throw DecodeError("as many greedy actions as values are needed");
-  for (uint32_t i = 0; i < states; ++i) r.greedy.push_back(d.pod<int64_t>());
-  d.expect_done();
   return r;
 }
 
 std::vector<uint8_t> encode_exit_report(const ExitReport& r) {
-  Encoder e;
-  e.u32(r.exited);
-  e.pod(r.code);
-  e.pod(r.signal);
-  e.f64(r.cpu_seconds);
-  e.u64(r.peak_rss_bytes);
-  e.u64(r.output_bytes);
-  e.u32(r.output_exceeded);
-  e.pod(r.violation_syscall);
-  e.str(r.output_tail);
-  return e.bytes();
+  return encode(r, [](Encoder& e, const ExitReport& m) { exit_report_fields(e, m); });
 }
 
 ExitReport decode_exit_report(const uint8_t* data, size_t size) {
-  Decoder d(data, size);
-  ExitReport r;
-  r.exited = d.u32() != 0;
-  r.code = d.pod<int32_t>();
-  r.signal = d.pod<int32_t>();
-  r.cpu_seconds = d.f64();
-  r.peak_rss_bytes = d.u64();
-  r.output_bytes = d.u64();
-  r.output_exceeded = d.u32() != 0;
-  r.violation_syscall = d.pod<int32_t>();
-  r.output_tail = d.str();
-  d.expect_done();
-  return r;
+  return decode<ExitReport>(data, size,
+                            [](Decoder& d, ExitReport& m) { exit_report_fields(d, m); });
 }
 
 // ------------------------------------------------------------ frames

@@ -13,6 +13,8 @@
 #include <span>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 namespace rl::isolation::wire {
@@ -45,6 +47,24 @@ class Encoder {
     if (s != nullptr) str(s, std::strlen(s));
   }
   const std::vector<uint8_t>& bytes() const { return bytes_; }
+
+  // The same calls as Decoder's below, so that one function lists a
+  // message's fields for both directions (see wire.cpp).
+  template <class T>
+  void field(const T& v) {
+    static_assert(std::is_trivially_copyable_v<T> && !std::is_same_v<T, bool>);
+    pod(v);
+  }
+  void field(const std::string& s) { str(s); }
+  void blob(const std::vector<uint8_t>& b, uint32_t) {
+    str(reinterpret_cast<const char*>(b.data()), b.size());
+  }
+  void flag(bool b) { u32(b ? 1 : 0); }
+  template <class T, class Each>
+  void list(const std::vector<T>& v, uint32_t, Each&& each) {
+    u32(static_cast<uint32_t>(v.size()));
+    for (const T& x : v) each(x);
+  }
 
  private:
   std::vector<uint8_t> bytes_;
@@ -90,6 +110,30 @@ class Decoder {
     if (present > 1) throw DecodeError("bad presence flag");
     if (present) out = str();
     return present == 1;
+  }
+  template <class T>
+  void field(T& v) {
+    static_assert(std::is_trivially_copyable_v<T> && !std::is_same_v<T, bool>);
+    v = pod<T>();
+  }
+  void field(std::string& s) { s = str(); }
+  void blob(std::vector<uint8_t>& b, uint32_t max) { b = bytes(max); }
+  void flag(bool& b) {
+    const uint32_t v = u32();
+    if (v > 1) throw DecodeError("bad flag");
+    b = v == 1;
+  }
+  // Element by element, so that what is allocated never runs ahead of the
+  // bytes that arrived.
+  template <class T, class Each>
+  void list(std::vector<T>& v, uint32_t max, Each&& each) {
+    const uint32_t n = count(max);
+    v.clear();
+    for (uint32_t i = 0; i < n; ++i) {
+      T x{};
+      each(x);
+      v.push_back(std::move(x));
+    }
   }
   bool done() const { return p_ == end_; }
   void expect_done() const {
