@@ -49,10 +49,12 @@ always isolates. A run continued with --resume is isolated as it was started.
   --render[=N]        PNGs of the first N evaluation episodes
   --checkpoint-every N, --resume DIR, --halt-after K   checkpoints (see rlhost --help)
   --check-only        load both plugins, check every parameter, create both
-                      instances and check the [expect] figure names the host
-                      knows before training (train.metrics.<name> of the
-                      agent only show after it); train nothing, write
-                      nothing, exit 0 (or 2 or 3 as a run would)
+                      instances, check that every expectation can hold and
+                      names a figure the run will have (metric names as the
+                      plugins declare them; an agent that declares none has
+                      its train.metrics.<name> checked after training only);
+                      train nothing, write nothing, exit 0 (or 2 or 3 as a
+                      run would)
   --quiet             no summary on stdout
 )";
 
@@ -95,29 +97,21 @@ int run_one(const host::Scenario& scenario, host::Registry& registry, host::RunO
 }
 
 // --check-only: everything a run does before its first episode, then stop.
+// Run's constructor checks the scenario and the expectations' figures.
 int check_only(const host::Scenario& scenario, host::Registry& registry,
                const host::RunOptions& options, bool quiet) {
-  host::RunResult result = host::Run(scenario, registry, options).result();
-  const size_t n = result.metric_names.size();
-  result.train.metric_means.resize(n);
-  result.eval.metric_means.resize(n);
-  host::Scenario known;  // the expectations whose figures exist before training
-  size_t unchecked = 0;
-  for (const auto& e : scenario.expect) {
-    bool env_metric = false;
-    for (const auto& m : result.metric_names)
-      env_metric = env_metric || e.figure == "train.metrics." + m;
-    if (e.figure.rfind("train.metrics.", 0) == 0 && !env_metric)
-      ++unchecked;  // an agent metric: known only once the agent has trained
-    else
-      known.expect.push_back(e);
-  }
-  host::check_expectations(known, result);
+  host::Run run(scenario, registry, options);
+  const size_t later = run.unchecked_expectations();
+  const host::RunResult result = std::move(run).result();
   if (!quiet) {
     std::printf("check     %s: env %s, agent %s created; %zu expectation(s) checked",
                 scenario.file.c_str(), result.env_id.c_str(), result.agent_id.c_str(),
-                known.expect.size());
-    if (unchecked > 0) std::printf(", %zu agent metric(s) only known after training", unchecked);
+                scenario.expect.size() - later);
+    if (later > 0)
+      std::printf(
+          ", %zu on agent metrics known only after training (the agent does not "
+          "declare its metric names)",
+          later);
     std::printf("\n");
   }
   return host::kExitPassed;

@@ -28,10 +28,13 @@ Commands:
       --resume DIR continues it, and its results equal an uninterrupted run's.
       --halt-after K stops (exit status 4) after writing K checkpoints.
       --check-only loads both plugins, checks every parameter, creates both
-      instances and checks the [expect] figure names, then exits 0 without
-      training or writing anything.
+      instances and checks that every expectation can hold and names a figure
+      the run will have, then exits 0 without training or writing anything.
   list              Every plugin on the plugin path: id, kind, version, file.
-  describe ID       A plugin's parameters (type, default, bounds, doc) and spaces.
+  describe ID [--env ENV]
+                    A plugin's parameters (type, default, bounds, doc); an
+                    environment's spaces and episode metric names; with --env,
+                    an agent's training metric names for that environment.
   check FILE.so     Conformance checks of every plugin in a library.
   grade (--agent SUB.so)... [--submissions DIR] SCENARIO.toml... [--seeds N]
         [--out DIR] [--jobs N] [--resume] [--check-determinism]

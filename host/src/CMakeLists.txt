@@ -10,6 +10,7 @@ add_library(rl_host STATIC
   episodes.cpp
   handles.cpp
   host_services.cpp
+  metric_names.cpp
   multi_seed.cpp
   params.cpp
   plugin_library.cpp
@@ -18,6 +19,7 @@ add_library(rl_host STATIC
   results.cpp
   runner.cpp
   scenario.cpp
+  scenario_checks.cpp
   spaces.cpp
   status.cpp
   suggest.cpp)

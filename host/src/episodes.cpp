@@ -35,6 +35,9 @@ std::vector<rl_metric_t> episode_metrics(const rl_env_t* env, const std::string&
                             return env->episode_metrics(env, m, capacity, n, e);
                           }),
              err, env_name, "episode_metrics");
+  if (count > out.size())
+    throw PluginError(env_name + ": episode_metrics reported " + std::to_string(count) +
+                      " metrics into a buffer of " + std::to_string(out.size()));
   out.resize(count);
   return out;
 }

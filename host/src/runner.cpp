@@ -4,7 +4,9 @@
 #include <rl/host/calls.hpp>
 #include <rl/host/checkpoint.hpp>
 #include <rl/host/errors.hpp>
+#include <rl/host/metric_names.hpp>
 #include <rl/host/run.hpp>
+#include <rl/host/scenario_checks.hpp>
 #include <rl/host/seeds.hpp>
 #include <rl/host/spaces.hpp>
 #include <rl/host/status.hpp>
@@ -49,7 +51,7 @@ auto created_or_usage(const Scenario& s, const PluginChoice& c, F&& create) {
   try {
     return create();
   } catch (const ParamsRefused& e) {
-    throw UsageError(params_origin(s, c) + ": refused by " + e.what());
+    throw ScenarioError(params_origin(s, c) + ": refused by " + e.what());
   }
 }
 
@@ -89,20 +91,6 @@ double last_mean_return(const std::vector<EpisodeRecord>& episodes, int64_t n) {
   double sum = 0;
   for (int64_t i = std::max<int64_t>(0, n - last); i < n; ++i) sum += episodes[i].episode_return;
   return n > 0 ? sum / static_cast<double>(std::min(n, last)) : 0.0;
-}
-
-void read_agent_metrics(const rl_agent_t* agent, const std::string& name, RunResult& out) {
-  const auto* ext = find_extension<rl_agent_metrics_t>(*agent);
-  if (ext == nullptr) return;
-  std::vector<rl_metric_t> m(16);
-  size_t count = 0;
-  rl_error_t err{};
-  require_ok(read_counted(m, count, err,
-                          [&](rl_metric_t* out, size_t capacity, size_t* n, rl_error_t* e) {
-                            return ext->metrics(agent, out, capacity, n, e);
-                          }),
-             err, name, "training metrics");
-  for (size_t i = 0; i < count; ++i) out.agent_metrics.emplace_back(m[i].name, m[i].value);
 }
 
 void read_tabular_values(const rl_agent_t* agent, const std::string& name, RunResult& out) {
@@ -257,8 +245,18 @@ Run::Run(const Scenario& s, Registry& registry, const RunOptions& options)
                           derive(s.seed, "agent"));
   });
 
-  for (const auto& m : episode_metrics(env_.get(), env_name_))
-    out_.metric_names.emplace_back(m.name);
+  // Metric names (metric_names.cpp), and the expectations' figures checked
+  // against them before anything trains (scenario_checks.cpp).
+  if (auto declared = declared_metric_names(*env_, env_name_))
+    out_.metric_names = std::move(*declared);
+  else
+    out_.metric_names =
+        metric_names_of(episode_metrics(env_.get(), env_name_), env_name_, "episode_metrics");
+  agent_metric_names_ = declared_metric_names(*agent_, agent_name_);
+  if (!agent_metric_names_ && find_extension<rl_agent_metrics_t>(*agent_) == nullptr)
+    agent_metric_names_.emplace();  // no training metrics at all
+  unchecked_expectations_ = check_expectation_figures(
+      s, {env_name_, agent_name_, out_.metric_names, agent_metric_names_});
   episodes_.emplace(env_.get(), agent_.get(), env_name_, agent_name_, obs_space_, act_space_,
                     s.seed, options.discrete_calls);
   if (options.checkpoint_every > 0 && find_extension<rl_agent_state_t>(*agent_) == nullptr)
@@ -282,8 +280,7 @@ bool Run::resume() {
 
 void Run::finish_episode(EpisodeRecord rec) {
   const auto m = episode_metrics(env_.get(), env_name_);
-  if (m.size() != out_.metric_names.size())
-    throw PluginError(env_name_ + ": episode_metrics changed its number of metrics");
+  require_same_names(m, out_.metric_names, env_name_, "episode_metrics");
   for (const auto& x : m) rec.metrics.push_back(x.value);
   out_.episodes.push_back(std::move(rec));
 }
@@ -320,7 +317,7 @@ bool Run::train() {
   out_.train =
       summarise(out_.episodes, true, out_.metric_names.size(), wall_before_ + seconds_since(start));
   out_.train_last_mean_return = last_mean_return(out_.episodes, out_.train.episodes);
-  read_agent_metrics(agent_.get(), agent_name_, out_);
+  out_.agent_metrics = training_metrics(*agent_, agent_name_, agent_metric_names_);
   return true;
 }
 

@@ -2,6 +2,7 @@
 #include <rl/host/errors.hpp>
 #include <rl/host/params.hpp>
 #include <rl/host/scenario.hpp>
+#include <rl/host/scenario_checks.hpp>
 #include <sstream>
 
 #include "suggest.hpp"
@@ -257,6 +258,7 @@ Scenario load_scenario(const std::string& path, const std::vector<Override>& ove
   if (const toml::table* t = table_at(s.root, "run", f, false)) read_run(*t, s, f);
   if (const toml::table* t = table_at(s.root, "expect", f, false))
     for (const auto& [key, value] : *t) s.expect.push_back(read_expectation(key, value, f));
+  check_scenario(s);  // scenario_checks.cpp
   return s;
 }
 

@@ -32,6 +32,11 @@ Parameters Parameters::of(const Config& c) {
 }
 
 Config Parameters::world() const {
+  if (preset && layout)  // a preset is a map: another map would keep rules made for it
+    throw sdk::invalid_argument(
+        "gridworld: 'preset' and 'layout' are both set; a preset brings "
+        "its own map, so give 'preset' alone or 'layout' without "
+        "'preset' (with the rules set explicitly)");
   Config c = gridworld::preset(preset.value_or("lecture3x3"));
   if (layout) c.layout = *layout;
   if (actions) c.actions = *actions;

@@ -64,8 +64,8 @@ struct Parameters {
                "CliffWalking-v0); default none."),
       sdk::param("layout", &Parameters::layout)
           .doc("Rows of cells: S start (exactly one), G target (at least one), X trap, # wall, . "
-               "free; state = row * cols + col over all cells; default the preset's, else "
-               "[\"S..\", \".X.\", \"X.G\"]."),
+               "free; state = row * cols + col over all cells; not with 'preset' (it brings its "
+               "map); default the preset's, else [\"S..\", \".X.\", \"X.G\"]."),
       sdk::param("actions", &Parameters::actions)
           .range(4, 5)
           .doc("5: 0 up, 1 right, 2 down, 3 left, 4 stay; 4: without stay; default the preset's, "

@@ -38,7 +38,14 @@ set(rl_broken_variants
   act_status:FLAW_ACT_STATUS
   model_probs:FLAW_MODEL_PROBS
   values_nan:FLAW_VALUES_NAN
-  greedy_outside:FLAW_GREEDY_OUTSIDE)
+  greedy_outside:FLAW_GREEDY_OUTSIDE
+  names_null:FLAW_NAMES_NULL
+  names_utf8:FLAW_NAMES_UTF8
+  names_duplicate:FLAW_NAMES_DUPLICATE
+  names_other:FLAW_NAMES_OTHER
+  names_count:FLAW_NAMES_COUNT
+  agent_names_duplicate:FLAW_AGENT_NAMES_DUPLICATE
+  agent_names_other:FLAW_AGENT_NAMES_OTHER)
 set(rl_broken_targets)
 foreach(v ${rl_broken_variants})
   string(REPLACE ":" ";" parts ${v})
@@ -53,7 +60,7 @@ endforeach()
 
 rl_add_test(test_boundary
   SOURCES boundary_test.cpp ../host/run_helpers.cpp
-  DEPENDS rlhost rlworker ${rl_broken_targets})
+  DEPENDS rlhost rlworker rl_cartpole ${rl_broken_targets})
 target_include_directories(test_boundary PRIVATE ../host)
 
 # The statistics of env.model_step (a private header of the checker).

@@ -53,14 +53,17 @@ const Mistake kMistakes[] = {
      kRun | kCheck | kDescribe | kGrade},
     {"factory_create_agent", "rl_plugin_factory_t.create_agent is NULL",
      kRun | kCheck | kDescribe | kGrade},
-    {"env_destroy", "env 'broken_env': rl_env_t.destroy is NULL", kRun | kCheck},
+    {"env_destroy", "env 'broken_env': rl_env_t.destroy is NULL", kRun | kCheck | kDescribe},
     {"env_observation_space", "env 'broken_env': rl_env_t.observation_space is NULL",
-     kRun | kCheck},
-    {"env_action_space", "env 'broken_env': rl_env_t.action_space is NULL", kRun | kCheck},
-    {"env_reset", "env 'broken_env': rl_env_t.reset is NULL", kRun | kCheck},
-    {"env_step", "env 'broken_env': rl_env_t.step is NULL", kRun | kCheck},
-    {"env_episode_metrics", "env 'broken_env': rl_env_t.episode_metrics is NULL", kRun | kCheck},
-    {"env_get_extension", "env 'broken_env': rl_env_t.get_extension is NULL", kRun | kCheck},
+     kRun | kCheck | kDescribe},
+    {"env_action_space", "env 'broken_env': rl_env_t.action_space is NULL",
+     kRun | kCheck | kDescribe},
+    {"env_reset", "env 'broken_env': rl_env_t.reset is NULL", kRun | kCheck | kDescribe},
+    {"env_step", "env 'broken_env': rl_env_t.step is NULL", kRun | kCheck | kDescribe},
+    {"env_episode_metrics", "env 'broken_env': rl_env_t.episode_metrics is NULL",
+     kRun | kCheck | kDescribe},
+    {"env_get_extension", "env 'broken_env': rl_env_t.get_extension is NULL",
+     kRun | kCheck | kDescribe},
     {"agent_destroy", "agent 'broken_agent': rl_agent_t.destroy is NULL", kRun | kCheck | kGrade},
     {"agent_begin_episode", "agent 'broken_agent': rl_agent_t.begin_episode is NULL",
      kRun | kCheck | kGrade},
@@ -99,6 +102,25 @@ const Mistake kMistakes[] = {
     {"model_probs", "env.model_step: (s 0, a 0): step gave", kCheck},
     {"values_nan", "v(0) = nan is not finite", kCheck},
     {"greedy_outside", "the greedy action of state 0 is 1000", kCheck},
+    // Declared metric names (check compares them with the metrics; describe shows the
+    // environment's, so it sees them too).
+    {"names_null", "'broken_env': metric names (rl.env.metric_names.v1): name 0 is NULL",
+     kRun | kCheck | kDescribe},
+    {"names_utf8", "name 0 ('succ\\xFF') is not valid UTF-8", kRun | kCheck | kDescribe},
+    {"names_duplicate", "name 1 ('success') is given twice", kRun | kCheck | kDescribe},
+    {"names_other",
+     "'broken_env': episode_metrics reported the metrics [success], not the names it declared "
+     "[succes]",
+     kRun | kCheck},
+    {"names_count", "reported 100 names into a buffer of 16", kRun | kCheck | kDescribe},
+    {"agent_names_duplicate",
+     "agent 'broken_agent': metric names (rl.agent.metric_names.v1): name 1 ('steps') is given "
+     "twice",
+     kRun | kCheck},
+    {"agent_names_other",
+     "agent 'broken_agent': training metrics reported the metrics [steps], not the names it "
+     "declared [step]",
+     kRun | kCheck},
 };
 
 void no_signal(const Outcome& r) {
@@ -183,4 +205,48 @@ TEST_CASE("grade: every broken submission gets a load_error or runtime_error ver
       CHECK_THAT(report, Catch::Contains(needle));
     }
   }
+}
+
+namespace {
+
+// CartPole (a box observation) with broken_agent, which refuses any space
+// that is not discrete in create_agent (RL_STATUS_INVALID_ARGUMENT).
+std::string box_scenario(const std::string& dir, const std::string& agent_lib) {
+  const std::string path = dir + "/box.toml";
+  write_text(path, "name = \"box\"\n[env]\nplugin = \"cartpole\"\n[agent]\nplugin = \"" +
+                       agent_lib +
+                       "\"\nid = \"broken_agent\"\n[train]\nepisodes = 2\n[eval]\nepisodes = 1\n");
+  return path;
+}
+
+}  // namespace
+
+TEST_CASE("isolation: an agent that refuses its spaces is a scenario error, isolated or not") {
+  const auto dir = temp_dir("boundary_refusal");
+  const auto path = box_scenario(dir, lib("good"));
+  for (const char* isolate : {"", " --isolate"}) {
+    const auto r = rlhost("run " + path + isolate + " --quiet --out " + dir + "/out");
+    INFO("run" << isolate << ": " << r.output);
+    no_signal(r);
+    CHECK(r.exit_status == 2);
+    CHECK_THAT(r.output, Catch::Contains(path + ":4:1: [agent] (no [agent.params]): refused by "
+                                                "agent 'broken_agent'"));
+    CHECK_THAT(r.output, Catch::Contains("needs discrete observation and action spaces"));
+  }
+}
+
+TEST_CASE("grade: an agent that refuses the scenario's spaces gets the scenario_error verdict") {
+  const auto dir = temp_dir("boundary_grade_refusal");
+  const auto path = box_scenario(dir, "broken_agent");
+  const auto r = rlhost("grade --agent " + lib("good") + " " + path + " --out " + dir +
+                        "/grades --quiet --max-failures 1");
+  INFO("grade: " << r.output);
+  no_signal(r);
+  CHECK(r.exit_status == 1);
+  std::string report;
+  for (const auto& e : fs::recursive_directory_iterator(dir + "/grades"))
+    if (e.path().filename() == "report.json") report = read_text(e.path().string());
+  INFO(report);
+  CHECK_THAT(report, Catch::Contains("\"verdict\": \"scenario_error\""));
+  CHECK_THAT(report, Catch::Contains("needs discrete observation and action spaces"));
 }

@@ -162,14 +162,20 @@ TEST_CASE("presets: parameters set explicitly override the preset's values") {
   CHECK(env.config().actions == 4);  // still the preset's
   CHECK(env.config().reward_boundary == 0.0);
   CHECK(env.layout().cells() == 16);
+}
 
+TEST_CASE("presets: a preset and a layout together are refused, naming both keys") {
   ParamList q;
-  q.string("preset", "cliffwalking").strings("layout", {"S.XG"}).integer("actions", 5);
-  const GridWorld custom = gridworld_test::from_params(q);
-  CHECK(custom.layout().cells() == 4);
-  CHECK(custom.config().actions == 5);
-  CHECK(custom.config().reward_trap == -100.0);
-  CHECK(custom.config().trap == TrapMode::Restart);
+  q.string("preset", "cliffwalking").strings("layout", {"S.XG"});
+  try {
+    gridworld_test::from_params(q);
+    FAIL("preset and layout together were accepted");
+  } catch (const rl::sdk::Error& e) {
+    CHECK(e.status() == RL_STATUS_INVALID_ARGUMENT);
+    const std::string m = e.what();
+    CHECK(m.find("'preset'") != std::string::npos);
+    CHECK(m.find("'layout'") != std::string::npos);
+  }
 }
 
 TEST_CASE("presets: with no preset and no parameters, the documented defaults apply") {

@@ -229,6 +229,13 @@ int main(void) {
   SIZE(rl_agent_metrics_t);
   FIELD(rl_agent_metrics_t, metrics);
 
+  STR(RL_EXT_ENV_METRIC_NAMES);
+  SIZE(rl_env_metric_names_t);
+  FIELD(rl_env_metric_names_t, names);
+  STR(RL_EXT_AGENT_METRIC_NAMES);
+  SIZE(rl_agent_metric_names_t);
+  FIELD(rl_agent_metric_names_t, names);
+
   STR(RL_EXT_ENV_DISCRETE);
   SIZE(rl_env_discrete_t);
   FIELD(rl_env_discrete_t, step);

@@ -7,6 +7,7 @@
 #include <rl/host/check.hpp>
 #include <rl/host/errors.hpp>
 #include <rl/host/handles.hpp>
+#include <rl/host/metric_names.hpp>
 #include <rl/host/params.hpp>
 #include <rl/host/seeds.hpp>
 #include <rl/host/spaces.hpp>
@@ -386,6 +387,28 @@ class AgentCheck {
     report_.pass(scope_, p + "metrics",
                  "buffer protocol honoured; the same names after create and after training: " +
                      join(seen[0]));
+    declared_names(*a, seen[0], p);
+  }
+
+  // RL_EXT_AGENT_METRIC_NAMES: sound names, exactly those the metrics report
+  // (the host's own checks, rl/host/metric_names.hpp).
+  void declared_names(const rl_agent_t& a, const std::vector<std::string>& reported,
+                      const std::string& p) {
+    const std::string who = validate::who(a.descriptor);
+    try {
+      const auto declared = declared_metric_names(a, who);
+      if (!declared) {
+        report_.skip(scope_, p + "metric_names",
+                     "no usable " RL_EXT_AGENT_METRIC_NAMES " extension");
+        return;
+      }
+      require_declared_names(reported, *declared, who, "training metrics");
+    } catch (const std::exception& e) {
+      report_.fail(scope_, p + "metric_names", e.what());
+      return;
+    }
+    report_.pass(scope_, p + "metric_names",
+                 "declares the names its metrics report: " + join(reported));
   }
 
   const rl_plugin_factory_t& factory_;

@@ -5,8 +5,10 @@
 #include <rl/host/check.hpp>
 #include <rl/host/errors.hpp>
 #include <rl/host/handles.hpp>
+#include <rl/host/metric_names.hpp>
 #include <rl/host/params.hpp>
 #include <rl/host/spaces.hpp>
+#include <rl/host/validate.hpp>
 
 #include "env_context.hpp"
 #include "env_runner.hpp"
@@ -188,11 +190,31 @@ class EnvCoreCheck : EnvContext {
                                          " names in the same order " + std::to_string(seen.size()) +
                                          " times: " + join(seen[0], ", ")
                                    : changed);
+    declared_names(*env, seen[0]);
     bool success = false;
     for (const auto& n : seen[0]) success = success || n == "success";
     report_.expect(success, scope_, "env.metrics_success",
                    success ? "reports \"success\""
                            : "does not report \"success\" (names: " + join(seen[0], ", ") + ")");
+  }
+
+  // RL_EXT_ENV_METRIC_NAMES: sound names, exactly those episode_metrics
+  // reports (the host's own checks, rl/host/metric_names.hpp).
+  void declared_names(const rl_env_t& env, const std::vector<std::string>& reported) {
+    const std::string who = validate::who(env.descriptor);
+    try {
+      const auto declared = declared_metric_names(env, who);
+      if (!declared) {
+        report_.skip(scope_, "env.metric_names", "no usable " RL_EXT_ENV_METRIC_NAMES " extension");
+        return;
+      }
+      require_declared_names(reported, *declared, who, "episode_metrics");
+    } catch (const std::exception& e) {
+      report_.fail(scope_, "env.metric_names", e.what());
+      return;
+    }
+    report_.pass(scope_, "env.metric_names",
+                 "declares the names episode_metrics reports: " + join(reported, ", "));
   }
 
   static std::string join(const std::vector<std::string>& v, const std::string& sep) {

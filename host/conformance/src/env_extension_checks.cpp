@@ -4,6 +4,7 @@
 #include <rl/host/calls.hpp>
 #include <rl/host/spaces.hpp>
 #include <rl/host/validate.hpp>
+#include <rl/sdk/format.hpp>
 
 #include "env_context.hpp"
 #include "env_runner.hpp"
@@ -12,6 +13,15 @@
 namespace rl::host::check {
 
 namespace {
+
+// "1e-9" for RL_MODEL_PROBABILITY_TOLERANCE: its value, the exponent without
+// a leading zero.
+std::string format_tolerance(double x) {
+  std::string t = rl::sdk::format_number(x);
+  const size_t e = t.find("e-0");
+  if (e != std::string::npos) t.erase(e + 2, 1);
+  return t;
+}
 
 class EnvExtensionCheck : EnvContext {
  public:
@@ -162,7 +172,8 @@ class EnvExtensionCheck : EnvContext {
                        : buffer_problem);
     report_.expect(probability_problem.empty(), scope_, "env.model_probabilities",
                    probability_problem.empty()
-                       ? all + ": probabilities >= 0 summing to 1 (within 1e-9), finite rewards"
+                       ? all + ": probabilities >= 0 summing to 1 (within " +
+                             format_tolerance(RL_MODEL_PROBABILITY_TOLERANCE) + "), finite rewards"
                        : probability_problem);
     report_.expect(next_problem.empty(), scope_, "env.model_next_states",
                    next_problem.empty()

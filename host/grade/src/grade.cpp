@@ -23,17 +23,10 @@ namespace fs = std::filesystem;
 namespace rl::host {
 
 int verdict_rank(const std::string& verdict) {
-  static const char* const kOrder[] = {"internal_error",
-                                       "time_limit",
-                                       "idle_limit",
-                                       "memory_limit",
-                                       "output_limit",
-                                       "security_violation",
-                                       "runtime_error",
-                                       "protocol_error",
-                                       "load_error",
-                                       "abandoned",
-                                       "ok"};
+  static const char* const kOrder[] = {"internal_error",     "scenario_error", "time_limit",
+                                       "idle_limit",         "memory_limit",   "output_limit",
+                                       "security_violation", "runtime_error",  "protocol_error",
+                                       "load_error",         "abandoned",      "ok"};
   for (int i = 0; i < static_cast<int>(std::size(kOrder)); ++i)
     if (verdict == kOrder[i]) return i;
   return 0;  // unknown: as severe as it gets

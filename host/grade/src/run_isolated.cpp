@@ -59,9 +59,12 @@ GradeRun run_isolated(const std::string& submission_path, const Scenario& scenar
   const auto start = std::chrono::steady_clock::now();
   std::optional<RunResult> result;
   std::string failure;
-  bool usage = false;
+  bool usage = false, scenario_error = false;
   try {
     result = run_scenario(scenario, registry, ro);
+  } catch (const ScenarioError& e) {
+    failure = e.what();
+    scenario_error = true;
   } catch (const UsageError& e) {
     failure = e.what();
     usage = true;
@@ -82,7 +85,12 @@ GradeRun run_isolated(const std::string& submission_path, const Scenario& scenar
     run.message = o.message;
   } else if (!failure.empty()) {
     const std::string agent = "agent '";
-    if (usage) {
+    if (scenario_error) {
+      // The scenario cannot run as written with this submission: a plugin
+      // refused its parameters, or an expectation names a figure the run
+      // will not have (rl/host/scenario_checks.hpp).
+      run.verdict = "scenario_error";
+    } else if (usage) {
       // The submission does not fit the scenario (no agent, several, or
       // parameters its schema does not declare): it cannot be loaded here.
       run.verdict = "load_error";

@@ -164,6 +164,7 @@ struct IsolatedAgent::Impl {
   std::string agent_id;  // as the host asked for it, for messages
   bool created = false;
   bool closed = false;
+  std::string refusal;      // create_agent refused its parameters or spaces
   wire::CallBlock reply{};  // host-side copy of the last reply
 
   static Impl& of(const rl_agent_t* a) { return *static_cast<Impl*>(a->data); }
@@ -430,6 +431,7 @@ const rl_agent_t* IsolatedAgent::agent() const { return impl_->created ? &impl_-
 bool IsolatedAgent::alive() const { return impl_->worker.alive(); }
 void IsolatedAgent::close() { impl_->shutdown(); }
 const Outcome& IsolatedAgent::outcome() const { return impl_->worker.outcome(); }
+const std::string& IsolatedAgent::refusal() const { return impl_->refusal; }
 
 std::unique_ptr<IsolatedAgent> IsolatedAgent::spawn(const AgentSpec& spec) {
   wire::check_space(spec.observation_space, "the observation space");
@@ -496,11 +498,17 @@ std::unique_ptr<IsolatedAgent> IsolatedAgent::spawn(const AgentSpec& spec) {
   }
   if (created.status != RL_STATUS_OK) {
     const std::string m = "create_agent('" + spec.agent_id + "') failed: " + created.message;
-    if (created.asked_for_model && !model_error.empty())  // the host's fault, not the agent's
+    if (created.asked_for_model && !model_error.empty()) {  // the host's fault, not the agent's
       s.worker.breach(Verdict::internal_error,
                       m + " (the host offered no model: " + model_error + ")");
-    else
+    } else if (created.status == RL_STATUS_INVALID_ARGUMENT) {
+      // A refusal of the parameters (or spaces): the scenario's fault, as in
+      // process; the worker ends cleanly after it.
+      s.refusal = m;
+      s.worker.wait_exit("create_agent");
+    } else {
       s.worker.breach(Verdict::runtime_error, m);
+    }
     return agent;
   }
   s.created = true;

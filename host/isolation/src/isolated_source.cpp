@@ -162,6 +162,9 @@ host::AgentHandle IsolatedAgents::create(const host::ParamSet& params, const rl_
   spec.host = host.c();  // its environment model, if offered, is copied to the worker
   agent_ = IsolatedAgent::spawn(spec);
   const rl_agent_t* a = agent_->agent();
+  if (a == nullptr && !agent_->refusal().empty() && agent_->outcome().verdict == Verdict::ok)
+    throw host::ParamsRefused("agent '" + chosen_.id + "' (" + file_ +
+                              ", in its sandboxed worker): " + agent_->refusal());
   if (a == nullptr) {
     const auto& o = agent_->outcome();
     throw host::PluginError("agent '" + chosen_.id + "' (" + file_ +

@@ -383,7 +383,7 @@ void note_unknown_status(uint32_t& status, std::string& message) {
   if (host::validate::known_status(static_cast<rl_status_t>(status))) return;
   message = host::validate::unknown_status_note(static_cast<int32_t>(status)) +
             (message.empty() ? std::string() : ": " + message);
-  if (message.size() >= RL_ERROR_MESSAGE_CAPACITY) message.resize(RL_ERROR_MESSAGE_CAPACITY - 1);
+  host::validate::truncate_utf8(message, RL_ERROR_MESSAGE_CAPACITY - 1);
   status = RL_STATUS_INTERNAL;
 }
 }  // namespace

@@ -95,7 +95,7 @@ extern "C" {
 /* ---------------------------------------------------------------- version */
 
 #define RL_ABI_VERSION_MAJOR 1
-#define RL_ABI_VERSION_MINOR 1
+#define RL_ABI_VERSION_MINOR 2
 #define RL_ABI_VERSION_PATCH 0
 
 /* A semantic version. The host refuses a library whose major differs from
@@ -560,6 +560,34 @@ typedef struct rl_agent_metrics {
   rl_status_t (*metrics)(const rl_agent_t* agent, rl_metric_t* out, size_t capacity, size_t* count,
                          rl_error_t* err);
 } rl_agent_metrics_t;
+
+/* --- environment and agent: metric names, known before the first episode - */
+
+/* The names an instance's metrics will have, so that a host can check a
+ * scenario's expectations on them before it trains (and show them). Since
+ * ABI 1.2; an instance without it reports its names only through its metrics
+ * calls, and a host checks names on them after the fact.
+ *
+ * [any time, also before the first reset] `names` writes the names, in the
+ * order of the metrics call (rl_env_t.episode_metrics for the environment,
+ * rl_agent_metrics_t.metrics for the agent), by the buffer protocol above.
+ * They are exactly the names that call reports: each a NUL-terminated,
+ * non-empty UTF-8 string, no two alike, owned by the instance and valid
+ * until it is destroyed. A host refuses an instance whose names break this
+ * (or whose metrics call later reports other names). */
+#define RL_EXT_ENV_METRIC_NAMES "rl.env.metric_names.v1"
+
+typedef struct rl_env_metric_names {
+  rl_status_t (*names)(const rl_env_t* env, const char** out, size_t capacity, size_t* count,
+                       rl_error_t* err);
+} rl_env_metric_names_t;
+
+#define RL_EXT_AGENT_METRIC_NAMES "rl.agent.metric_names.v1"
+
+typedef struct rl_agent_metric_names {
+  rl_status_t (*names)(const rl_agent_t* agent, const char** out, size_t capacity, size_t* count,
+                       rl_error_t* err);
+} rl_agent_metric_names_t;
 
 /* --- environment and agent: discrete values as integers ----------------- */
 

@@ -164,6 +164,11 @@ fn main() {
     string!(RL_EXT_AGENT_METRICS);
     layout!(rl_agent_metrics_t { metrics });
 
+    string!(RL_EXT_ENV_METRIC_NAMES);
+    layout!(rl_env_metric_names_t { names });
+    string!(RL_EXT_AGENT_METRIC_NAMES);
+    layout!(rl_agent_metric_names_t { names });
+
     string!(RL_EXT_ENV_DISCRETE);
     layout!(rl_env_discrete_t { step });
     string!(RL_EXT_AGENT_DISCRETE);

@@ -20,7 +20,7 @@ use std::os::raw::{c_char, c_void};
 // ------------------------------------------------------------------ version
 
 pub const RL_ABI_VERSION_MAJOR: u32 = 1;
-pub const RL_ABI_VERSION_MINOR: u32 = 1;
+pub const RL_ABI_VERSION_MINOR: u32 = 2;
 pub const RL_ABI_VERSION_PATCH: u32 = 0;
 
 #[repr(C)]
@@ -461,6 +461,38 @@ pub struct rl_agent_metrics_t {
         unsafe extern "C" fn(
             agent: *const rl_agent_t,
             out: *mut rl_metric_t,
+            capacity: usize,
+            count: *mut usize,
+            err: *mut rl_error_t,
+        ) -> rl_status_t,
+    >,
+}
+
+// --- environment and agent: metric names, known before the first episode (ABI 1.2)
+
+pub const RL_EXT_ENV_METRIC_NAMES: &[u8] = b"rl.env.metric_names.v1\0";
+
+#[repr(C)]
+pub struct rl_env_metric_names_t {
+    pub names: Option<
+        unsafe extern "C" fn(
+            env: *const rl_env_t,
+            out: *mut *const c_char,
+            capacity: usize,
+            count: *mut usize,
+            err: *mut rl_error_t,
+        ) -> rl_status_t,
+    >,
+}
+
+pub const RL_EXT_AGENT_METRIC_NAMES: &[u8] = b"rl.agent.metric_names.v1\0";
+
+#[repr(C)]
+pub struct rl_agent_metric_names_t {
+    pub names: Option<
+        unsafe extern "C" fn(
+            agent: *const rl_agent_t,
+            out: *mut *const c_char,
             capacity: usize,
             count: *mut usize,
             err: *mut rl_error_t,

@@ -88,6 +88,8 @@ pub trait Env: Sized + 'static {
     /// `action` is already checked to lie in the action space.
     fn step(&mut self, action: &[f64], observation: &mut [f64]) -> Result<StepResult>;
     /// Metrics of the current episode; the same names in the same order each call.
+    /// Also called before any reset for the names alone (`RL_EXT_ENV_METRIC_NAMES`;
+    /// the values are then ignored).
     fn episode_metrics(&self, out: &mut Vec<Metric>) {
         let _ = out;
     }
@@ -144,7 +146,8 @@ pub trait Checkpoint {
 }
 
 pub trait TrainingMetrics {
-    /// Fixed names in a fixed order, e.g. the current epsilon.
+    /// Fixed names in a fixed order, e.g. the current epsilon. Also called before
+    /// any episode for the names alone (`RL_EXT_AGENT_METRIC_NAMES`).
     fn training_metrics(&self, out: &mut Vec<Metric>);
 }
 
@@ -349,18 +352,42 @@ impl MetricNames {
             ));
         }
         let out = unsafe { slice_mut(out, self.scratch.len()) }?;
-        for (slot, m) in out.iter_mut().zip(&self.scratch) {
-            let i = match self.names.iter().position(|(n, _)| *n == m.name) {
-                Some(i) => i,
-                None => {
-                    let end = m.name.find('\0').unwrap_or(m.name.len());
-                    self.names.push((m.name, CString::new(&m.name[..end]).unwrap_or_default()));
-                    self.names.len() - 1
-                }
-            };
-            *slot = ffi::rl_metric_t { name: self.names[i].1.as_ptr(), value: m.value };
+        for (slot, i) in out.iter_mut().zip(0..self.scratch.len()) {
+            let (name, value) = (self.scratch[i].name, self.scratch[i].value);
+            *slot = ffi::rl_metric_t { name: self.name_ptr(name), value };
         }
         Ok(())
+    }
+
+    /// The names alone (`RL_EXT_*_METRIC_NAMES`), by the same protocol.
+    fn copy_names(&mut self, out: *mut *const c_char, capacity: usize, count: *mut usize) -> Result<()> {
+        let count = unsafe { out_ref(count, "count") }?;
+        *count = self.scratch.len();
+        if capacity < self.scratch.len() {
+            return Err(Error::new(
+                Status::BufferTooSmall,
+                format!("{} metric names need a buffer of {}", self.scratch.len(), self.scratch.len()),
+            ));
+        }
+        let out = unsafe { slice_mut(out, self.scratch.len()) }?;
+        for (slot, i) in out.iter_mut().zip(0..self.scratch.len()) {
+            let name = self.scratch[i].name;
+            *slot = self.name_ptr(name);
+        }
+        Ok(())
+    }
+
+    /// The kept NUL-terminated copy of `name`.
+    fn name_ptr(&mut self, name: &'static str) -> *const c_char {
+        let i = match self.names.iter().position(|(n, _)| *n == name) {
+            Some(i) => i,
+            None => {
+                let end = name.find('\0').unwrap_or(name.len());
+                self.names.push((name, CString::new(&name[..end]).unwrap_or_default()));
+                self.names.len() - 1
+            }
+        };
+        self.names[i].1.as_ptr()
     }
 }
 
@@ -555,6 +582,25 @@ unsafe extern "C" fn metrics<B: Instance>(
     })
 }
 
+/// `RL_EXT_ENV_METRIC_NAMES`, `RL_EXT_AGENT_METRIC_NAMES`: the names the
+/// metrics call reports, asked of the plugin's metrics at once (values ignored).
+unsafe extern "C" fn metric_names<B: Instance>(
+    c: *const B::Handle,
+    out: *mut *const c_char,
+    capacity: usize,
+    count: *mut usize,
+    err: *mut ffi::rl_error_t,
+) -> ffi::rl_status_t {
+    guarded(B::of(c), err, "metric names", |b| {
+        let mut scratch = std::mem::take(&mut b.metric_names().scratch);
+        scratch.clear();
+        let filled = b.fill_metrics(&mut scratch);
+        b.metric_names().scratch = scratch;
+        filled?;
+        b.metric_names().copy_names(out, capacity, count)
+    })
+}
+
 // ----------------------------------------------------------- agent adapter
 
 #[derive(Clone, Copy, PartialEq, Eq)]
@@ -603,6 +649,7 @@ impl<T: Agent> Instance for AgentBox<T> {
         match id {
             ffi::RL_EXT_AGENT_STATE => offer(self.imp.as_checkpoint().is_some(), &AgentExt::<T>::STATE),
             ffi::RL_EXT_AGENT_METRICS => offer(self.imp.as_metrics().is_some(), &AgentExt::<T>::METRICS),
+            ffi::RL_EXT_AGENT_METRIC_NAMES => offer(self.imp.as_metrics().is_some(), &AgentExt::<T>::NAMES),
             ffi::RL_EXT_AGENT_DISCRETE => {
                 offer(self.discrete_spaces() && self.imp.as_discrete().is_some(), &AgentExt::<T>::DISCRETE)
             }
@@ -637,6 +684,8 @@ impl<T: Agent> AgentExt<T> {
     const STATE: ffi::rl_agent_state_t =
         ffi::rl_agent_state_t { save: Some(save::<AgentBox<T>>), load: Some(load::<AgentBox<T>>) };
     const METRICS: ffi::rl_agent_metrics_t = ffi::rl_agent_metrics_t { metrics: Some(metrics::<AgentBox<T>>) };
+    const NAMES: ffi::rl_agent_metric_names_t =
+        ffi::rl_agent_metric_names_t { names: Some(metric_names::<AgentBox<T>>) };
     const DISCRETE: ffi::rl_agent_discrete_t = ffi::rl_agent_discrete_t {
         act: Some(agent_act_discrete::<T>),
         observe: Some(agent_observe::<T, ffi::rl_discrete_transition_t>),
@@ -869,6 +918,7 @@ impl<T: Env> Instance for EnvBox<T> {
     fn extension(&mut self, id: &[u8]) -> *const c_void {
         match id {
             ffi::RL_EXT_ENV_STATE => offer(self.imp.as_checkpoint().is_some(), &EnvExt::<T>::STATE),
+            ffi::RL_EXT_ENV_METRIC_NAMES => offer(true, &EnvExt::<T>::NAMES),
             ffi::RL_EXT_ENV_DISCRETE => {
                 offer(self.discrete_spaces() && self.imp.as_discrete().is_some(), &EnvExt::<T>::DISCRETE)
             }
@@ -909,6 +959,7 @@ impl<T: Env> EnvExt<T> {
     const STATE: ffi::rl_env_state_t =
         ffi::rl_env_state_t { save: Some(save::<EnvBox<T>>), load: Some(load::<EnvBox<T>>) };
     const DISCRETE: ffi::rl_env_discrete_t = ffi::rl_env_discrete_t { step: Some(env_step_discrete::<T>) };
+    const NAMES: ffi::rl_env_metric_names_t = ffi::rl_env_metric_names_t { names: Some(metric_names::<EnvBox<T>>) };
 }
 
 /// `observation_space` and `action_space`: the C views made at create.

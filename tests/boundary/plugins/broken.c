@@ -14,6 +14,11 @@
  *   FLAW_MODEL_PROBS the model says 0.3 / 0.7 where step does 0.5 / 0.5
  *   FLAW_VALUES_NAN  the values extension reports a NaN value
  *   FLAW_GREEDY_OUTSIDE  a greedy action outside the action space
+ *   FLAW_NAMES_<x>   the environment's declared metric names (RL_EXT_ENV_METRIC_NAMES):
+ *                    NULL a NULL name, UTF8 a name that is not UTF-8, DUPLICATE one name
+ *                    twice, OTHER a name episode_metrics does not report, COUNT OK with
+ *                    more names than the buffer holds
+ *   FLAW_AGENT_NAMES_<x>  the agent's (RL_EXT_AGENT_METRIC_NAMES): DUPLICATE, OTHER
  * Otherwise it conforms. */
 #include <math.h>
 #include <rl/plugin.h>
@@ -179,9 +184,46 @@ static const rl_env_tabular_model_t model = {model_size, NULL};
 static const rl_env_tabular_model_t model = {model_size, model_outcomes};
 #endif
 
+/* The names episode_metrics reports, declared (RL_EXT_ENV_METRIC_NAMES). */
+#if defined(FLAW_NAMES_NULL)
+static const char* const kNames[] = {NULL};
+#elif defined(FLAW_NAMES_UTF8)
+static const char* const kNames[] = {"succ\xff"};
+#elif defined(FLAW_NAMES_DUPLICATE)
+static const char* const kNames[] = {"success", "success"};
+#elif defined(FLAW_NAMES_OTHER)
+static const char* const kNames[] = {"succes"};
+#else
+static const char* const kNames[] = {"success"};
+#endif
+
+static rl_status_t env_metric_names(const rl_env_t* env, const char** out, size_t capacity,
+                                    size_t* count, rl_error_t* err) {
+  const size_t n = sizeof kNames / sizeof kNames[0];
+  size_t i;
+  (void)env;
+  (void)err;
+#ifdef FLAW_NAMES_COUNT
+  *count = 100; /* "written", whatever the capacity */
+  (void)out;
+  (void)capacity;
+  (void)i;
+  (void)n;
+  return RL_STATUS_OK;
+#else
+  *count = n;
+  if (capacity < n) return RL_STATUS_BUFFER_TOO_SMALL;
+  for (i = 0; i < n; ++i) out[i] = kNames[i];
+  return RL_STATUS_OK;
+#endif
+}
+
+static const rl_env_metric_names_t env_names = {env_metric_names};
+
 static const void* env_get_extension(const rl_env_t* env, const char* id) {
   (void)env;
   if (id != NULL && strcmp(id, RL_EXT_ENV_TABULAR_MODEL) == 0) return &model;
+  if (id != NULL && strcmp(id, RL_EXT_ENV_METRIC_NAMES) == 0) return &env_names;
   return NULL;
 }
 
@@ -192,6 +234,7 @@ typedef struct {
   int training;
   int acted;
   uint64_t states;
+  uint64_t steps; /* acts so far: its training metric "steps" */
   rl_agent_t agent;
 } first_action;
 
@@ -228,6 +271,7 @@ static rl_status_t act(const rl_agent_t* agent, const double* observation,
   return -7;
 #endif
   self->acted = 1;
+  ++self->steps;
   action[0] = 0.0;
   return RL_STATUS_OK;
 }
@@ -298,9 +342,45 @@ static const rl_agent_tabular_values_t values = {values_states, values_values, N
 static const rl_agent_tabular_values_t values = {values_states, values_values, values_greedy};
 #endif
 
+static rl_status_t agent_metrics(const rl_agent_t* agent, rl_metric_t* out, size_t capacity,
+                                 size_t* count, rl_error_t* err) {
+  const first_action* self = agent->data;
+  (void)err;
+  *count = 1;
+  if (capacity < 1) return RL_STATUS_BUFFER_TOO_SMALL;
+  out[0].name = "steps";
+  out[0].value = (double)self->steps;
+  return RL_STATUS_OK;
+}
+
+#if defined(FLAW_AGENT_NAMES_DUPLICATE)
+static const char* const kAgentNames[] = {"steps", "steps"};
+#elif defined(FLAW_AGENT_NAMES_OTHER)
+static const char* const kAgentNames[] = {"step"};
+#else
+static const char* const kAgentNames[] = {"steps"};
+#endif
+
+static rl_status_t agent_metric_names(const rl_agent_t* agent, const char** out, size_t capacity,
+                                      size_t* count, rl_error_t* err) {
+  const size_t n = sizeof kAgentNames / sizeof kAgentNames[0];
+  size_t i;
+  (void)agent;
+  (void)err;
+  *count = n;
+  if (capacity < n) return RL_STATUS_BUFFER_TOO_SMALL;
+  for (i = 0; i < n; ++i) out[i] = kAgentNames[i];
+  return RL_STATUS_OK;
+}
+
+static const rl_agent_metrics_t metrics = {agent_metrics};
+static const rl_agent_metric_names_t agent_names = {agent_metric_names};
+
 static const void* agent_get_extension(const rl_agent_t* agent, const char* id) {
   (void)agent;
   if (id != NULL && strcmp(id, RL_EXT_AGENT_TABULAR_VALUES) == 0) return &values;
+  if (id != NULL && strcmp(id, RL_EXT_AGENT_METRICS) == 0) return &metrics;
+  if (id != NULL && strcmp(id, RL_EXT_AGENT_METRIC_NAMES) == 0) return &agent_names;
   return NULL;
 }
 

@@ -21,6 +21,15 @@ class UsageError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// A scenario that is well-formed but cannot run as written: a plugin refused
+// its parameters, an expectation cannot hold or names a figure the run will
+// not have, nothing to run. Exit 2 like any UsageError; rlhost grade's
+// verdict for it is scenario_error.
+class ScenarioError : public UsageError {
+ public:
+  using UsageError::UsageError;
+};
+
 // A plugin could not be loaded or returned an error.
 class PluginError : public std::runtime_error {
  public:

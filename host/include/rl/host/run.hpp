@@ -22,6 +22,7 @@
 #include <rl/host/runner.hpp>
 #include <rl/host/scenario.hpp>
 #include <string>
+#include <vector>
 
 namespace rl::host {
 
@@ -29,8 +30,10 @@ class Run {
  public:
   // Resolves both plugins, checks their parameters, creates the environment
   // and then the agent (seeded derive(seed, "agent")) and reads the spaces
-  // and metric names. `scenario`, `registry` and `options` must outlive the
-  // run. Throws UsageError for scenario problems (and for checkpoint_every
+  // and metric names, and checks the expectations' figures against those
+  // names (rl/host/scenario_checks.hpp). `scenario`, `registry` and `options`
+  // must outlive the run. Throws UsageError for scenario problems
+  // (ScenarioError for a refused create or a figure the run cannot have; and for checkpoint_every
   // with an agent that has no state extension), PluginError for plugin
   // failures.
   Run(const Scenario& scenario, Registry& registry, const RunOptions& options);
@@ -56,6 +59,15 @@ class Run {
 
   RunResult result() &&;
 
+  // The agent's training metric names as known before training (none when
+  // it has no metrics extension), or nullopt when it does not declare them.
+  const std::optional<std::vector<std::string>>& agent_metric_names() const {
+    return agent_metric_names_;
+  }
+  // Expectations on train.metrics.<name> left for after training, because
+  // the agent does not declare its metric names.
+  size_t unchecked_expectations() const { return unchecked_expectations_; }
+
  private:
   class Checkpointer;
   void finish_episode(EpisodeRecord rec);
@@ -75,6 +87,8 @@ class Run {
   std::optional<EpisodeRunner> episodes_;
   int64_t episode_ = 0, steps_ = 0;  // training so far
   double wall_before_ = 0.0;         // training time before a resume
+  std::optional<std::vector<std::string>> agent_metric_names_;
+  size_t unchecked_expectations_ = 0;
 };
 
 }  // namespace rl::host

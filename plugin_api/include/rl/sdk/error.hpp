@@ -26,10 +26,17 @@ inline Error invalid_argument(const std::string& message) {
   return Error(RL_STATUS_INVALID_ARGUMENT, message);
 }
 
-// Writes `message` into the host's error slot, truncating at its capacity.
+// Writes `message` into the host's error slot, truncating at its capacity on
+// a character boundary (never inside a UTF-8 sequence).
 inline void write_error(rl_error_t* err, const char* message) noexcept {
   if (err == nullptr) return;
-  std::snprintf(err->message, sizeof err->message, "%s", message);
+  size_t n = std::strlen(message);
+  if (n >= sizeof err->message) {
+    n = sizeof err->message - 1;
+    while (n > 0 && (static_cast<unsigned char>(message[n]) & 0xC0) == 0x80) --n;
+  }
+  std::memcpy(err->message, message, n);
+  err->message[n] = '\0';
 }
 
 namespace detail {

@@ -73,6 +73,9 @@ class Env {
   // `action` is already checked to lie in the action space.
   virtual StepResult step(std::span<const double> action, std::span<double> observation) = 0;
   // Metrics of the current episode; same names in the same order each call.
+  // Also called right after construction, before any reset, for the names
+  // alone (RL_EXT_ENV_METRIC_NAMES; the values are then ignored): it must not
+  // need an episode to have started.
   virtual void episode_metrics(std::vector<Metric>& out) const { (void)out; }
 };
 
@@ -138,7 +141,9 @@ class Checkpointable {
   virtual void load(ByteReader& in) = 0;
 };
 
-// Agent mixin: training metrics (RL_EXT_AGENT_METRICS).
+// Agent mixin: training metrics (RL_EXT_AGENT_METRICS). training_metrics is
+// also called right after construction, before any episode, for the names
+// alone (RL_EXT_AGENT_METRIC_NAMES; the values are then ignored).
 class TrainingMetrics {
  public:
   virtual ~TrainingMetrics() = default;
@@ -203,6 +208,25 @@ inline rl_status_t copy_metrics(const std::vector<Metric>& metrics, rl_metric_t*
   if (capacity < metrics.size()) return RL_STATUS_BUFFER_TOO_SMALL;
   for (size_t i = 0; i < metrics.size(); ++i) out[i] = {metrics[i].name, metrics[i].value};
   return RL_STATUS_OK;
+}
+
+// RL_EXT_ENV_METRIC_NAMES / RL_EXT_AGENT_METRIC_NAMES from what the metrics
+// call reports: `report(metrics)` fills them, the names are kept.
+template <class Report>
+rl_status_t metric_names(Report&& report, const char** out, size_t capacity, size_t* count,
+                         rl_error_t* err) {
+  rl_status_t status = RL_STATUS_OK;
+  const rl_status_t g = guard(err, [&] {
+    std::vector<Metric> metrics;
+    report(metrics);
+    *count = metrics.size();
+    if (capacity < metrics.size()) {
+      status = RL_STATUS_BUFFER_TOO_SMALL;
+      return;
+    }
+    for (size_t i = 0; i < metrics.size(); ++i) out[i] = metrics[i].name;
+  });
+  return g != RL_STATUS_OK ? g : status;
 }
 
 [[noreturn, gnu::cold, gnu::noinline]] inline void throw_outside(const char* what, uint64_t value,
@@ -308,6 +332,12 @@ struct EnvBox {
     });
     return g != RL_STATUS_OK ? g : status;
   }
+  static rl_status_t episode_metric_names(const rl_env_t* env, const char** out, size_t capacity,
+                                          size_t* count, rl_error_t* err) {
+    const T& impl = *of(env).impl;
+    return metric_names([&](std::vector<Metric>& m) { impl.episode_metrics(m); }, out, capacity,
+                        count, err);
+  }
 
   // Extensions.
   static rl_status_t model_size(const rl_env_t* env, uint64_t* s, uint64_t* a, rl_error_t* err) {
@@ -376,6 +406,7 @@ struct EnvBox {
     static constexpr rl_env_render_ansi_t ansi{&render};
     static constexpr rl_env_render_png_t png{&render_png};
     static constexpr rl_env_state_t state{&save, &load};
+    static constexpr rl_env_metric_names_t names{&episode_metric_names};
     T* impl = of(env).impl.get();
     if constexpr (std::is_base_of_v<DiscreteEnv, T>) {
       static constexpr rl_env_discrete_t discrete{&step_discrete};
@@ -391,6 +422,7 @@ struct EnvBox {
     if (std::strcmp(id, RL_EXT_ENV_RENDER_PNG) == 0 && dynamic_cast<PngRender*>(impl)) return &png;
     if (std::strcmp(id, RL_EXT_ENV_STATE) == 0 && dynamic_cast<Checkpointable*>(impl))
       return &state;
+    if (std::strcmp(id, RL_EXT_ENV_METRIC_NAMES) == 0) return &names;
     return nullptr;
   }
 
@@ -533,6 +565,12 @@ struct AgentBox {
     });
     return g != RL_STATUS_OK ? g : status;
   }
+  static rl_status_t training_metric_names(const rl_agent_t* agent, const char** out,
+                                           size_t capacity, size_t* count, rl_error_t* err) {
+    const auto& impl = dynamic_cast<const TrainingMetrics&>(*of(agent).impl);
+    return metric_names([&](std::vector<Metric>& m) { impl.training_metrics(m); }, out, capacity,
+                        count, err);
+  }
   static rl_status_t value_states(const rl_agent_t* agent, uint64_t* count, rl_error_t* err) {
     return guard(
         err, [&] { *count = dynamic_cast<TabularValues&>(*of(agent).impl).state_values().size(); });
@@ -555,6 +593,7 @@ struct AgentBox {
   static const void* get_extension(const rl_agent_t* agent, const char* id) {
     static constexpr rl_agent_state_t state{&save, &load};
     static constexpr rl_agent_metrics_t metrics_ext{&training_metrics};
+    static constexpr rl_agent_metric_names_t names_ext{&training_metric_names};
     static constexpr rl_agent_tabular_values_t values_ext{&value_states, &values, &greedy};
     T* impl = of(agent).impl.get();
     if constexpr (std::is_base_of_v<DiscreteAgent, T>) {
@@ -568,6 +607,8 @@ struct AgentBox {
       return &state;
     if (std::strcmp(id, RL_EXT_AGENT_METRICS) == 0 && dynamic_cast<TrainingMetrics*>(impl))
       return &metrics_ext;
+    if (std::strcmp(id, RL_EXT_AGENT_METRIC_NAMES) == 0 && dynamic_cast<TrainingMetrics*>(impl))
+      return &names_ext;
     if (std::strcmp(id, RL_EXT_AGENT_TABULAR_VALUES) == 0 && dynamic_cast<TabularValues*>(impl))
       return &values_ext;
     return nullptr;

@@ -208,6 +208,14 @@ inline const char* null_member(const rl_agent_metrics_t& x) {
   RL_VALIDATE_FIRST_NULL(x, rl_agent_metrics_t, metrics);
   return nullptr;
 }
+inline const char* null_member(const rl_env_metric_names_t& x) {
+  RL_VALIDATE_FIRST_NULL(x, rl_env_metric_names_t, names);
+  return nullptr;
+}
+inline const char* null_member(const rl_agent_metric_names_t& x) {
+  RL_VALIDATE_FIRST_NULL(x, rl_agent_metric_names_t, names);
+  return nullptr;
+}
 inline const char* null_member(const rl_agent_discrete_t& x) {
   RL_VALIDATE_FIRST_NULL(x, rl_agent_discrete_t, act);
   RL_VALIDATE_FIRST_NULL(x, rl_agent_discrete_t, observe);
@@ -226,6 +234,39 @@ inline const char* null_member(const rl_host_env_model_t& x) {
 }
 #undef RL_VALIDATE_FIRST_NULL
 #undef RL_VALIDATE_MEMBER
+
+// Whether bytes [s, s + n) are well-formed UTF-8 (no overlong forms, no
+// surrogates, nothing above U+10FFFF).
+inline bool valid_utf8(const char* s, size_t n) {
+  const auto* p = reinterpret_cast<const unsigned char*>(s);
+  size_t i = 0;
+  while (i < n) {
+    const unsigned c = p[i];
+    size_t len = c < 0x80           ? 1
+                 : (c >> 5) == 0x6  ? 2
+                 : (c >> 4) == 0xE  ? 3
+                 : (c >> 3) == 0x1E ? 4
+                                    : 0;
+    if (len == 0 || i + len > n || (len == 2 && c < 0xC2) || (len == 4 && c > 0xF4)) return false;
+    for (size_t k = 1; k < len; ++k)
+      if ((p[i + k] & 0xC0) != 0x80) return false;
+    if (len == 3 && ((c == 0xE0 && p[i + 1] < 0xA0) || (c == 0xED && p[i + 1] >= 0xA0)))
+      return false;
+    if (len == 4 && ((c == 0xF0 && p[i + 1] < 0x90) || (c == 0xF4 && p[i + 1] >= 0x90)))
+      return false;
+    i += len;
+  }
+  return true;
+}
+
+// Cuts `s` to at most `max_bytes` bytes on a character boundary: never inside
+// a UTF-8 sequence, so that a valid string stays valid.
+inline void truncate_utf8(std::string& s, size_t max_bytes) {
+  if (s.size() <= max_bytes) return;
+  size_t cut = max_bytes;
+  while (cut > 0 && (static_cast<unsigned char>(s[cut]) & 0xC0) == 0x80) --cut;
+  s.resize(cut);
+}
 
 // A status as the host acts on it: one the ABI defines, else
 // RL_STATUS_INTERNAL.

@@ -62,6 +62,9 @@ class IsolatedAgent {
   void close();
   // The record so far; final after close().
   const Outcome& outcome() const;
+  // When create_agent returned RL_STATUS_INVALID_ARGUMENT (it refused its
+  // parameters or spaces): its message; the outcome then stays ok. Else "".
+  const std::string& refusal() const;
 
   struct Impl;
 
