@@ -6,6 +6,11 @@ add_executable(rlhost
   cmd_list.cpp
   cmd_describe.cpp
   cmd_check.cpp
-  cmd_grade.cpp)
+  cmd_grade.cpp
+  scenario_lookup.cpp)
 target_link_libraries(rlhost PRIVATE rl_host rl_host_internal rl_conformance rl_isolation rl_grade)
+# rlhost run NAME looks NAME up in PREFIX/share/rlhost/scenarios (installed by
+# host/package/).
+target_compile_definitions(rlhost PRIVATE
+  RL_SCENARIO_DIR_FROM_BIN="../${RL_INSTALL_SCENARIO_DIR}")
 install(TARGETS rlhost RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -13,6 +13,7 @@
 #include <rl/isolation/isolated_source.hpp>
 
 #include "commands.hpp"
+#include "scenario_lookup.hpp"
 
 namespace rl::cli {
 
@@ -26,6 +27,10 @@ const char* const kRunHelp =
 
 Trains and evaluates as the scenario says, writes DIR (default
 runs/<scenario-name>-<seed>/) and checks the scenario's [expect] table.
+SCENARIO.toml is a file or, when no such file exists, the name of a scenario
+installed in PREFIX/share/rlhost/scenarios for PREFIX/bin/rlhost
+("tabular/lecture3x3-value-iteration", or "lecture3x3-value-iteration" when
+that file name is unique).
 
 By default run loads the agent's library into this process, for speed: that
 is for code you trust, since a crash or a hang in it is a crash or a hang of
@@ -262,6 +267,7 @@ int cmd_run(Args& args, const Globals& globals) {
   }
   if (scenario_path.empty())
     throw host::UsageError("run needs a scenario file: rlhost run SCENARIO.toml");
+  scenario_path = find_scenario(scenario_path);  // a file, or an installed scenario's name
 
   const host::Scenario scenario = host::load_scenario(scenario_path, overrides);
   options.progress = !quiet && ::isatty(STDERR_FILENO);

@@ -14,5 +14,10 @@ add_library(rl_conformance STATIC
   src/report.cpp
   src/support.cpp)
 add_library(rl::conformance ALIAS rl_conformance)
-target_include_directories(rl_conformance PUBLIC include PRIVATE src)
-target_link_libraries(rl_conformance PUBLIC rl::plugin_api PRIVATE rl_host rl_host_internal)
+target_include_directories(rl_conformance
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+         $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+  PRIVATE src)
+# Installed (host/package/): the private helpers are only needed to build it.
+target_link_libraries(rl_conformance PUBLIC rl::plugin_api
+                      PRIVATE rl_host $<BUILD_INTERFACE:rl_host_internal>)

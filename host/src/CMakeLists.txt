@@ -24,8 +24,10 @@ add_library(rl_host STATIC
 add_library(rl::host ALIAS rl_host)
 # rl/host/version.hpp: the one place the host's version is written down.
 configure_file(version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/include/rl/host/version.hpp @ONLY)
-target_include_directories(rl_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/../include
-                                          ${CMAKE_CURRENT_BINARY_DIR}/include)
+target_include_directories(rl_host PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/../include>
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_definitions(rl_host PRIVATE RL_PLUGIN_DIR_FROM_BIN="../${RL_INSTALL_PLUGIN_DIR}")
 target_link_libraries(rl_host PUBLIC rl::plugin_api rl::host_calls tomlplusplus::tomlplusplus
                       PRIVATE nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
