@@ -108,6 +108,23 @@ echo "$out" | grep -q "did you mean 'lecture3x3-value-iteration'" ||
 echo "$out" | grep -q "$prefix/share/rlhost/scenarios" ||
   fail "a misspelt scenario name does not say where it looked: $out"
 
+step "find_package(rlhost) without Catch2: rl::host, and no testing component"
+mkdir -p "$work/no-catch-src"
+cat > "$work/no-catch-src/CMakeLists.txt" <<'CMAKE'
+cmake_minimum_required(VERSION 3.25)
+project(no_catch LANGUAGES CXX)
+find_package(rlhost 0.1 REQUIRED)
+if(NOT TARGET rl::host OR NOT TARGET rl::conformance OR TARGET rl::testing OR rlhost_testing_FOUND)
+  message(FATAL_ERROR "without Catch2: expected rl::host and rl::conformance only")
+endif()
+find_package(rlhost 0.1 COMPONENTS testing)
+if(rlhost_FOUND)
+  message(FATAL_ERROR "without Catch2, the testing component was found")
+endif()
+CMAKE
+cmake -S "$work/no-catch-src" -B "$work/no-catch" -DCMAKE_PREFIX_PATH="$prefix" \
+  -DCMAKE_DISABLE_FIND_PACKAGE_Catch2=ON "${cmake_args[@]}" >/dev/null
+
 step "an out-of-tree Catch2 suite on find_package(rlhost)"
 mkdir -p "$work/suite-scenarios/pass" "$work/suite-scenarios/fail"
 cp "$prefix"/share/rlhost/scenarios/tabular/lecture3x3-{value,policy}-iteration.toml \
