@@ -146,4 +146,9 @@ tail -n 3 "$work/suite.txt"
 # Each conformance line is a section: many assertions, none failed.
 "$work/suite/scenario_suite" "conformance: librl_gridworld.so" -s 2>&1 |
   grep -c 'PASS \[gridworld\]' | { read -r n; [ "$n" -ge 10 ] || fail "only $n gridworld PASS sections"; }
+step "the README's Catch2 suite compiles against the installed headers"
+readme_block cpp 'RL_TESTING_SCENARIOS' > "$work/readme_suite.cpp"
+[ -s "$work/readme_suite.cpp" ] || fail "README.md: no cpp block with RL_TESTING_SCENARIOS"
+"$cxx" -std=c++20 -Wall -Wextra -Werror -fsyntax-only -I"$prefix/include" \
+  -DRLHOST_PLUGIN_DIR="\"$prefix/lib/rlhost/plugins\"" "$work/readme_suite.cpp"
 echo "installed: plugins built against the SDK ran, scenarios found by name, the Catch2 suite passed"
