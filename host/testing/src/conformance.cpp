@@ -179,6 +179,7 @@ void check_conformance(const std::string& path, const Options& options, unsigned
   auto it = reports.find(key);
   if (it == reports.end())
     it = reports.emplace(key, conformance_report(path, options, timeout_seconds)).first;
+  if (it->second.lines().empty()) FAIL("rlhost check recorded nothing for " + path);
   std::map<std::string, int> seen;
   for (const Line& line : it->second.lines()) {
     std::string name = line.scope + ": " + line.check;

@@ -27,7 +27,8 @@ namespace rl::testing {
 // Folders searched for plugins (by id) before $RL_PLUGIN_PATH and the
 // 'plugins' folder beside the test executable's folder. Built against an
 // installed rlhost (find_package(rlhost)), it is the installed plugins'
-// folder, RLHOST_PLUGIN_DIR; otherwise empty.
+// folder, RLHOST_PLUGIN_DIR; otherwise empty. (Only ever called from the
+// user's code, where the macro is the same in every file.)
 inline std::vector<std::string> default_plugin_path() {
 #ifdef RLHOST_PLUGIN_DIR
   return {RLHOST_PLUGIN_DIR};
