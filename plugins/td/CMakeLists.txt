@@ -1,6 +1,8 @@
 # Temporal-difference control (S&B chapter 6): sarsa, q_learning,
-# expected_sarsa. The algorithms live in rl_td_core so tests can use them.
-add_library(rl_td_core STATIC sarsa.cpp q_learning.cpp expected_sarsa.cpp)
+# expected_sarsa, double_q_learning. The algorithms live in rl_td_core so
+# tests can use them.
+add_library(rl_td_core STATIC sarsa.cpp q_learning.cpp expected_sarsa.cpp
+            double_q_learning.cpp)
 target_include_directories(rl_td_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rl_td_core PUBLIC rl_tabular)
 

@@ -1,0 +1,97 @@
+// The maximization-bias MDP's rules, Double Q-learning's update (S&B 6.7)
+// against the box, its checkpoint, and rlhost check on the environment.
+#include <catch2/catch.hpp>
+#include <rl/host/check.hpp>
+#include <support/checkpoint.hpp>
+#include <support/param_builder.hpp>
+#include <support/plugins.hpp>
+#include <support/test_host.hpp>
+
+#include "double_q_learning.hpp"
+#include "maximization_bias.hpp"
+
+using rl::maximization_bias::MaximizationBias;
+using rl::sdk::Space;
+
+TEST_CASE("maximization_bias: right ends with 0, left leads to B whose actions pay N(mean_b, 1)") {
+  MaximizationBias env({10, 5, -0.1});
+  for (uint64_t a = 0; a < 10; ++a) CHECK(env.goes_left(a) == (a >= 5));
+  uint64_t s = 0;
+  env.reset(1);
+  auto r = env.step_discrete(0, s);
+  CHECK((s == 2 && r.terminated && r.reward == 0.0));
+  double sum = 0;
+  const int n = 20000;
+  for (int k = 0; k < n; ++k) {
+    env.reset(static_cast<uint64_t>(k));
+    r = env.step_discrete(7, s);
+    CHECK((s == 1 && !r.terminated && r.reward == 0.0));
+    r = env.step_discrete(static_cast<uint64_t>(k % 10), s);
+    CHECK((s == 2 && r.terminated));
+    sum += r.reward;
+  }
+  CHECK(std::abs(sum / n + 0.1) < 5 / std::sqrt(n));
+  std::vector<rl::sdk::Metric> m;
+  env.episode_metrics(m);
+  CHECK(std::string(m[1].name) == "left");
+  CHECK(m[1].value == 1.0);
+  CHECK(m[0].value == 0.0);  // success: went right
+  const rl::test::Plugin plugin("librl_maximization_bias.so", "maximization_bias");
+  CHECK(plugin.try_env(plugin.params("left_actions = 10")).status == RL_STATUS_INVALID_ARGUMENT);
+}
+
+TEST_CASE(
+    "double_q_learning: each update moves one table towards the other's value of its own "
+    "greedy action; the behaviour's table is Q1 + Q2") {
+  rl::test::TestHost host;
+  rl::test::ParamBuilder p(rl::test::Plugin("librl_td.so", "double_q_learning").descriptor());
+  p.real("alpha", 0.5).real("gamma", 1.0).real("epsilon", 0.0);
+  rl::td::DoubleQLearning agent(p.sdk(), Space::discrete(3), Space::discrete(2), host.sdk(), 4);
+  agent.begin_episode(true);
+  // Terminal transitions from state 1 with reward 2: exactly one table moves by α · 2.
+  for (int k = 0; k < 20; ++k) {
+    const double before = agent.q1()(1, 0) + agent.q2()(1, 0);
+    REQUIRE(agent.act_discrete(1, false) == 0);  // greedy, ties to the lowest index
+    const double q1 = agent.q1()(1, 0), q2 = agent.q2()(1, 0);
+    agent.observe_discrete({0, 2.0, 2, true, false});
+    const bool moved1 = agent.q1()(1, 0) != q1, moved2 = agent.q2()(1, 0) != q2;
+    CHECK(moved1 != moved2);
+    if (moved1) CHECK(agent.q1()(1, 0) == Approx(q1 + 0.5 * (2.0 - q1)));
+    if (moved2) CHECK(agent.q2()(1, 0) == Approx(q2 + 0.5 * (2.0 - q2)));
+    CHECK(agent.q()(1, 0) == Approx(agent.q1()(1, 0) + agent.q2()(1, 0)));
+    CHECK(agent.q()(1, 0) > before);
+  }
+  // A bootstrapped update from 0: target Q_other(1, argmax_a Q_this(1, a)), a = 0.
+  REQUIRE(agent.act_discrete(0, false) == 0);
+  const double q1 = agent.q1()(1, 0), q2 = agent.q2()(1, 0);
+  agent.observe_discrete({0, 0.0, 1, false, false});
+  const double got1 = agent.q1()(0, 0), got2 = agent.q2()(0, 0);
+  CHECK(((got1 == Approx(0.5 * q2) && got2 == 0.0) || (got2 == Approx(0.5 * q1) && got1 == 0.0)));
+}
+
+TEST_CASE("double_q_learning: a checkpoint holds both tables") {
+  rl::test::TestHost host;
+  rl::test::ParamBuilder p(rl::test::Plugin("librl_td.so", "double_q_learning").descriptor());
+  rl::td::DoubleQLearning a(p.sdk(), Space::discrete(3), Space::discrete(2), host.sdk(), 4);
+  rl::td::DoubleQLearning b(p.sdk(), Space::discrete(3), Space::discrete(2), host.sdk(), 5);
+  a.begin_episode(true);
+  for (int k = 0; k < 50; ++k) {
+    const uint64_t s = static_cast<uint64_t>(k % 2);
+    const uint64_t act = a.act_discrete(s, true);
+    a.observe_discrete({act, k % 3 - 1.0, s + 1, s == 1, false});
+  }
+  rl::test::load_bytes(b, rl::test::save_bytes(a));
+  CHECK(b.q1().data() == a.q1().data());
+  CHECK(b.q2().data() == a.q2().data());
+  CHECK(b.q().data() == a.q().data());
+}
+
+TEST_CASE("maximization_bias: rlhost check passes librl_maximization_bias") {
+  const auto report =
+      rl::host::check::check_library(rl::test::plugin_file("librl_maximization_bias.so"));
+  for (const auto& line : report.lines()) {
+    INFO(rl::host::check::Report::format(line));
+    CHECK(line.verdict != rl::host::check::Verdict::Fail);
+  }
+  CHECK(report.passed());
+}
