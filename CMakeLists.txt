@@ -64,3 +64,5 @@ endif()
 if(RL_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
+# The Python package rlhost (skipped when pybind11 or Python's headers are missing).
+add_subdirectory(python)

@@ -1,0 +1,66 @@
+"""With gymnasium importable (the stand-in in standin/), rlhost uses its Env
+base class and spaces and registers every env plugin as rlhost/<id>-v0."""
+
+import os
+import subprocess
+import sys
+
+from conftest import STANDIN_DIR
+
+SCRIPT = r"""
+import gymnasium, numpy as np
+assert gymnasium.STANDIN
+import rlhost
+env = rlhost.make("FrozenLake-v1")
+assert isinstance(env, gymnasium.Env)
+assert type(env.observation_space) is gymnasium.spaces.Discrete, type(env.observation_space)
+box = rlhost.make("Pendulum-v1").action_space
+assert type(box) is gymnasium.spaces.Box and box.shape == (1,) and box.dtype == np.float64
+vec = rlhost.make_vec("cartpole", num_envs=3)
+assert isinstance(vec, gymnasium.vector.VectorEnv)
+assert type(vec.action_space) is gymnasium.spaces.MultiDiscrete
+assert vec.metadata["autoreset_mode"] is gymnasium.vector.AutoresetMode.NEXT_STEP
+ids = sorted(k for k in gymnasium.registry if k.startswith("rlhost/"))
+assert ids == sorted(f"rlhost/{p}-v0" for p in rlhost.environments()), ids
+curling = gymnasium.make("rlhost/curling-v0", backend="ode", stones=2)
+obs, info = curling.reset(seed=1)
+assert curling.observation_space.contains(obs)
+assert curling.np_random is not None  # seeded through gymnasium.Env.reset
+print("ok")
+"""
+
+
+def test_gymnasium_path():
+    env = dict(os.environ)
+    env["PYTHONPATH"] = os.pathsep.join([STANDIN_DIR, env.get("PYTHONPATH", "")])
+    out = subprocess.run([sys.executable, "-c", SCRIPT], env=env, capture_output=True, text=True, timeout=120)
+    assert out.returncode == 0, out.stderr
+    assert out.stdout.strip() == "ok"
+
+
+def test_own_spaces_without_gymnasium(rlhost):
+    import numpy as np
+
+    assert not rlhost.spaces.HAVE_GYMNASIUM
+    d = rlhost.spaces.Discrete(3, seed=1)
+    assert d.shape == () and d.dtype == np.int64 and d.n == 3
+    draws = [d.sample() for _ in range(200)]
+    assert set(int(x) for x in draws) == {0, 1, 2} and all(d.contains(x) for x in draws)
+    assert d.contains(2) and not d.contains(3) and not d.contains(1.0) and not d.contains(True)
+    assert d.seed(5) == [5]
+    e = rlhost.spaces.Discrete(3, seed=5)
+    assert [d.sample() for _ in range(20)] == [e.sample() for _ in range(20)]
+    b = rlhost.spaces.Box(low=-1.0, high=np.array([1.0, 2.0]), dtype=np.float64, seed=2)
+    assert b.shape == (2,) and b.dtype == np.float64 and b.is_bounded()
+    xs = [b.sample() for _ in range(100)]
+    assert all(b.contains(x) for x in xs) and all(x.dtype == np.float64 for x in xs)
+    assert not b.contains(np.array([0.0, 3.0])) and not b.contains(np.zeros(3))
+    u = rlhost.spaces.Box(low=-np.inf, high=np.inf, shape=(3,), seed=0)
+    assert not u.is_bounded() and u.contains(u.sample())
+    # Same seed, same samples.
+    b.seed(9)
+    first = [b.sample() for _ in range(3)]
+    b.seed(9)
+    np.testing.assert_array_equal(first, [b.sample() for _ in range(3)])
+    m = rlhost.spaces.MultiDiscrete([2, 3], seed=0)
+    assert m.contains(m.sample()) and not m.contains(np.array([2, 0]))

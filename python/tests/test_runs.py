@@ -1,0 +1,112 @@
+"""rlhost.run through the host library (the same episodes as the CLI's),
+load_runs, and plot.curves from a 3-seed run."""
+
+import os
+import subprocess
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from conftest import SOURCE_DIR
+
+SCENARIO = os.path.join(SOURCE_DIR, "scenarios", "tabular", "frozenlake4x4-q-learning.toml")
+SHORT = {"train.episodes": 300, "eval.episodes": 50}
+
+
+@pytest.fixture(scope="module")
+def three_seeds(rlhost, tmp_path_factory):
+    out = tmp_path_factory.mktemp("runs") / "q"
+    return rlhost.run(SCENARIO, seeds=3, set=SHORT, out=str(out)), out
+
+
+def test_run_results(three_seeds):
+    result, out = three_seeds
+    assert result.summary["seeds"] == [1, 2, 3]
+    df = result.episodes
+    assert list(df.columns[:6]) == ["seed", "phase", "episode", "steps", "return", "success"]
+    assert len(df) == 3 * (300 + 50)
+    assert (df.groupby(["seed", "phase"]).size() == pd.Series({(s, p): n for s in (1, 2, 3) for p, n in (("eval", 50), ("train", 300))})).all()
+    assert len(result.evals) == 150 and set(result.evals["phase"]) == {"eval"}
+    # The summary's figures are the episodes': eval.success_rate per seed.
+    for seed in (1, 2, 3):
+        ev = result.evals[result.evals["seed"] == seed]
+        assert result.summary["figures"][seed]["eval.success_rate"] == pytest.approx(ev["success"].mean())
+    # passed: every expectation across the seeds.
+    assert result.passed == all(e["passed"] for e in result.summary["expectations"])
+    assert result.summary["expectations"][0]["figure"] == "eval.success_rate"
+
+
+def test_run_matches_the_cli(three_seeds, tmp_path):
+    result, out = three_seeds
+    exe = os.path.join(SOURCE_DIR, "build", "bin", "rlhost")
+    if not os.path.exists(exe):
+        pytest.skip("build/bin/rlhost not built")
+    cli = tmp_path / "cli"
+    args = [exe, "run", SCENARIO, "--seeds", "3", "--quiet", "--out", str(cli)]
+    for k, v in SHORT.items():
+        args += ["--set", f"{k}={v}"]
+    subprocess.run(args, check=False, capture_output=True, timeout=300)
+    for seed in (1, 2, 3):
+        a = pd.read_csv(cli / f"seed-{seed}" / "episodes.csv")
+        b = pd.read_csv(out / f"seed-{seed}" / "episodes.csv")
+        pd.testing.assert_frame_equal(a, b)
+        mine = result.episodes[result.episodes["seed"] == seed].reset_index(drop=True)
+        np.testing.assert_array_equal(mine["return"].to_numpy(), a["return"].to_numpy())
+        np.testing.assert_array_equal(mine["steps"].to_numpy(), a["steps"].to_numpy())
+
+
+def test_load_runs(rlhost, three_seeds):
+    result, out = three_seeds
+    df = rlhost.load_runs(str(out))
+    assert set(df["seed"]) == {1, 2, 3} and set(df["run"]) == {str(out)}
+    mine = result.episodes.sort_values(["seed", "phase", "episode"]).reset_index(drop=True)
+    theirs = df.sort_values(["seed", "phase", "episode"]).reset_index(drop=True)
+    np.testing.assert_array_equal(mine["return"].to_numpy(), theirs["return"].to_numpy())
+    train = df[(df["phase"] == "train") & (df["seed"] == 1)]
+    np.testing.assert_array_equal(train["total_steps"].to_numpy(), np.cumsum(train["steps"].to_numpy()))
+    one = rlhost.load_runs([str(out / "seed-2")])
+    assert set(one["seed"]) == {2} and len(one) == 350
+    with pytest.raises(FileNotFoundError):
+        rlhost.load_runs("/nonexistent/runs")
+
+
+def test_plot_curves(rlhost, three_seeds, tmp_path):
+    result, out = three_seeds
+    import matplotlib
+
+    matplotlib.use("Agg")
+    for kw in ({}, {"x": "steps", "smooth": 20}, {"y": "metric:success", "smooth": 50}, {"y": "eval"}):
+        fig = rlhost.plot.curves(result, **kw)
+        path = tmp_path / "curves.png"
+        fig.savefig(path)
+        assert path.stat().st_size > 5000
+    fig = rlhost.plot.curves([str(out), str(out / "seed-1")], smooth=10)
+    ax = fig.axes[0]
+    assert len(ax.get_legend().get_texts()) == 2
+    assert "3 seeds" in ax.get_legend().get_texts()[0].get_text()
+    with pytest.raises(ValueError, match="no metric 'nope'.*success"):
+        rlhost.plot.curves(result, y="metric:nope")
+
+
+def test_bootstrap_band_covers_the_mean(rlhost):
+    from rlhost.plot import bootstrap_band
+
+    rng = np.random.default_rng(0)
+    values = rng.normal(size=(10, 4)) + np.arange(4)
+    lo, hi = bootstrap_band(values, 0.95, rng)
+    mean = values.mean(axis=0)
+    assert np.all(lo <= mean) and np.all(mean <= hi) and np.all(hi - lo > 0)
+
+
+def test_run_errors(rlhost, tmp_path):
+    with pytest.raises(rlhost.ScenarioError, match=r"set=\): unknown key 'episodez' in \[train\] \(did you mean 'episodes'"):
+        rlhost.run(SCENARIO, set={"train.episodez": 3})
+    with pytest.raises(rlhost.ScenarioError):
+        rlhost.run(str(tmp_path / "missing.toml"))
+    bad = tmp_path / "bad.toml"
+    bad.write_text('name = "x"\n[env]\nplugin = "gridworl"\n[agent]\nplugin = "q_learning"\n[train]\nepisodes = 1\n')
+    with pytest.raises(rlhost.ScenarioError, match="did you mean 'gridworld'"):
+        rlhost.run(str(bad))
+    with pytest.raises(ValueError, match="seeds"):
+        rlhost.run(SCENARIO, seeds=0)
