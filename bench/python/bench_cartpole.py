@@ -9,7 +9,8 @@ observations).
     PYTHONPATH=build/python python3 bench/python/bench_cartpole.py [--steps N]
 
 Every loop takes the same actions (a fixed pseudo-random sequence drawn once)
-and resets when an episode ends. Each figure is the best of --repeat runs."""
+and resets when an episode ends. Each figure is the best of --repeat runs, in CPU time of this process
+(time.process_time: steady on a shared machine, where wall time is not)."""
 
 import argparse
 import math
@@ -68,12 +69,12 @@ class PyCartPole:
 
 def single_loop(env, actions):
     env.reset(seed=1)
-    t = time.perf_counter()
+    t = time.process_time()
     for a in actions:
         _, _, terminated, truncated, _ = env.step(a)
         if terminated or truncated:
             env.reset()
-    return time.perf_counter() - t
+    return time.process_time() - t
 
 
 class PySyncVector:
@@ -103,10 +104,10 @@ class PySyncVector:
 
 def vector_loop(envs, actions):
     envs.reset(seed=1)
-    t = time.perf_counter()
+    t = time.process_time()
     for a in actions:
         envs.step(a)
-    return time.perf_counter() - t
+    return time.process_time() - t
 
 
 def best(f, repeat):
@@ -150,12 +151,28 @@ def main():
     rows.append(("rlhost.make_vec('cartpole', 64).step", m / t_vec, 1e9 * t_vec / m))
     rows.append(("SyncVectorEnv-style loop over 64 pure-Python CartPoles", m / t_pyvec, 1e9 * t_pyvec / m))
 
+    def noop_calls():
+        c = core
+        t = time.process_time()
+        for _ in range(n):
+            c.closed  # a bound property that only reads a flag: the call's own cost
+        return time.process_time() - t
+
+    def empty_loop():
+        t = time.process_time()
+        for _ in range(n):
+            pass
+        return time.process_time() - t
+
+    t_noop = best(noop_calls, args.repeat) - best(empty_loop, args.repeat)
+
     print(f"{'loop':58s} {'steps/s':>12s} {'ns/step':>9s}")
     for name, rate, ns in rows:
         print(f"{name:58s} {rate:12,.0f} {ns:9.0f}")
     print(f"single env: rlhost / pure Python = {t_py / t_rl:.1f}x")
     print(f"64 envs: make_vec / Python loop = {t_pyvec / t_vec:.1f}x")
     print(f"Python Env.step method over the binding: {1e9 * (t_rl - t_core) / n:.0f} ns/step")
+    print(f"one call into the binding (a bound property, loop subtracted): {1e9 * t_noop / n:.0f} ns")
 
 
 if __name__ == "__main__":

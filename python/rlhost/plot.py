@@ -102,3 +102,32 @@ def curves(runs, x: str = "episodes", y: str = "return", ci: float = 0.95, smoot
     ax.grid(alpha=0.3)
     del matplotlib
     return fig
+
+
+def main(argv=None):
+    """python3 -m rlhost.plot RUN_DIR... --out curves.png [--x steps] [--y return] [--smooth N]"""
+    import argparse
+
+    p = argparse.ArgumentParser(prog="python3 -m rlhost.plot",
+                                description="Learning curves of runs (mean over seeds, bootstrap band) as a picture.")
+    p.add_argument("runs", nargs="+", help="run, multi-seed or sweep folders (rlhost run --out ...)")
+    p.add_argument("--out", required=True, help="the picture to write (.png, .svg, .pdf)")
+    p.add_argument("--x", default="episodes", choices=["episodes", "steps"])
+    p.add_argument("--y", default="return", help="return, length, eval or metric:NAME")
+    p.add_argument("--ci", type=float, default=0.95)
+    p.add_argument("--smooth", type=int, default=1, help="moving average over this many episodes")
+    args = p.parse_args(argv)
+    import matplotlib
+
+    matplotlib.use("Agg")
+    try:
+        fig = curves(args.runs, x=args.x, y=args.y, ci=args.ci, smooth=args.smooth)
+    except (FileNotFoundError, ValueError) as e:
+        p.exit(2, f"{p.prog}: {e}\n")
+    fig.tight_layout()
+    fig.savefig(args.out, dpi=100)
+    print(f"wrote {args.out}")
+
+
+if __name__ == "__main__":
+    main()

@@ -110,3 +110,18 @@ def test_run_errors(rlhost, tmp_path):
         rlhost.run(str(bad))
     with pytest.raises(ValueError, match="seeds"):
         rlhost.run(SCENARIO, seeds=0)
+
+
+def test_plot_command(three_seeds, tmp_path):
+    import subprocess
+    import sys
+
+    result, out = three_seeds
+    picture = tmp_path / "curves.png"
+    done = subprocess.run([sys.executable, "-m", "rlhost.plot", str(out), "--out", str(picture), "--smooth", "20"],
+                          capture_output=True, text=True, timeout=120)
+    assert done.returncode == 0, done.stderr
+    assert picture.stat().st_size > 5000 and picture.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    bad = subprocess.run([sys.executable, "-m", "rlhost.plot", str(tmp_path / "none"), "--out", str(picture)],
+                         capture_output=True, text=True, timeout=120)
+    assert bad.returncode != 0 and "does not exist" in bad.stderr
