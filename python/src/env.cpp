@@ -89,7 +89,7 @@ void EnvCore::reset_into(std::optional<uint64_t> seed, double* obs) {
     seeded_ = true;
   }
   rl_error_t err{};
-  need_reset_ = true;
+  need_reset_ = failed_ = true;
   host::require_ok(
       e.reset(&e, host::derive(seed_, "train", episode_++), obs, obs_space_.size, &err), err, who_,
       "reset");
@@ -98,7 +98,7 @@ void EnvCore::reset_into(std::optional<uint64_t> seed, double* obs) {
                             value_text(obs_space_, obs) + ", outside the observation space " +
                             host::describe_space(obs_space_));
   ever_reset_ = true;
-  need_reset_ = false;
+  need_reset_ = failed_ = false;
   steps_ = 0;
   return_ = 0.0;
   start_ = std::chrono::steady_clock::now();
@@ -107,8 +107,9 @@ void EnvCore::reset_into(std::optional<uint64_t> seed, double* obs) {
 void EnvCore::require_running() const {
   if (!env_) throw ResetNeeded(who_ + ": the environment is closed");
   if (need_reset_)
-    throw ResetNeeded(who_ + (ever_reset_ ? ": step() after the episode ended; call reset() first"
-                                          : ": step() before reset(); call reset() first"));
+    throw ResetNeeded(who_ + (!ever_reset_ ? ": step() before reset(); call reset() first"
+                              : failed_    ? ": step() after a call that failed; call reset() first"
+                                        : ": step() after the episode ended; call reset() first"));
 }
 
 rl_step_result_t EnvCore::step_into(const double* action, double* obs) {
@@ -116,7 +117,7 @@ rl_step_result_t EnvCore::step_into(const double* action, double* obs) {
   require_running();
   rl_step_result_t r{};
   rl_error_t err{};
-  need_reset_ = true;  // until the step is known to be sound
+  need_reset_ = failed_ = true;  // until the step is known to be sound
   host::require_ok(e.step(&e, action, act_space_.size, obs, obs_space_.size, &r, &err), err, who_,
                    "step");
   if (r.terminated > 1 || r.truncated > 1 || !std::isfinite(r.reward))
@@ -126,6 +127,7 @@ rl_step_result_t EnvCore::step_into(const double* action, double* obs) {
     throw host::PluginError(who_ + ": step returned the observation " +
                             value_text(obs_space_, obs) + ", outside the observation space " +
                             host::describe_space(obs_space_));
+  failed_ = false;
   ++steps_;
   return_ += r.reward;
   if (max_steps_ > 0 && steps_ >= max_steps_) r.truncated = 1;  // Gymnasium's TimeLimit

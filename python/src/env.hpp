@@ -78,7 +78,7 @@ class EnvCore {
   std::vector<int64_t> action_map_;
   int64_t max_steps_ = 0;
   bool float32_ = false;
-  bool ever_reset_ = false, need_reset_ = true, seeded_ = false;
+  bool ever_reset_ = false, need_reset_ = true, seeded_ = false, failed_ = false;
   uint64_t seed_ = 0, episode_ = 0;
   int64_t steps_ = 0;
   double return_ = 0.0;

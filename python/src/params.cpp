@@ -42,15 +42,32 @@ void insert(toml::array* into_array, toml::table* into_table, const std::string&
                              " does not fit in a 64-bit integer");
     put(static_cast<int64_t>(x));
   } else if (py::isinstance<py::float_>(v) ||
-             (py::hasattr(v, "dtype") && py::hasattr(v, "__float__") &&
+             (py::hasattr(v, "dtype") && py::hasattr(v, "shape") &&
+              std::string(py::str(v.attr("dtype").attr("kind"))) == "f" &&
               py::len(v.attr("shape")) == 0)) {
-    put(v.cast<double>());
+    const double x = PyFloat_AsDouble(v.ptr());
+    if (PyErr_Occurred()) {
+      PyErr_Clear();
+      throw host::UsageError(who + ": parameter '" + key + "' = " + std::string(py::str(v)) +
+                             " is not a number");
+    }
+    put(x);
   } else if (py::isinstance<py::str>(v)) {
     put(v.cast<std::string>());
   } else if (py::isinstance<py::list>(v) || py::isinstance<py::tuple>(v) ||
              py::hasattr(v, "tolist")) {
     py::object seq = py::reinterpret_borrow<py::object>(v);
-    if (!py::isinstance<py::list>(v) && !py::isinstance<py::tuple>(v)) seq = v.attr("tolist")();
+    if (!py::isinstance<py::list>(v) && !py::isinstance<py::tuple>(v)) {
+      seq = v.attr("tolist")();  // a numpy value: plain Python values
+      if (!py::isinstance<py::list>(seq) && !py::isinstance<py::tuple>(seq)) {
+        if (py::hasattr(seq, "tolist"))
+          throw host::UsageError(who + ": parameter '" + key + "' has a value of type " +
+                                 type_name(v) +
+                                 "; allowed are bool, int, float, str and lists of them");
+        insert(into_array, into_table, key, seq, who);
+        return;
+      }
+    }
     toml::array a;
     for (py::handle item : seq) insert(&a, nullptr, key, item, who);
     put(std::move(a));

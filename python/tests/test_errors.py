@@ -158,3 +158,47 @@ def test_make_arguments(rlhost):
         rlhost.make("cartpole", dtype=np.int32)
     with pytest.raises(ValueError, match="num_envs"):
         rlhost.make_vec("cartpole", num_envs=0)
+
+
+def test_plugin_failing_at_step_and_a_conforming_third_party_plugin(rlhost):
+    path = os.path.join(TEST_PLUGIN_DIR, "librl_broken_step_status.so")
+    if not os.path.exists(path):
+        pytest.skip(f"{path} not built")
+    env = rlhost.make(path)
+    env.reset(seed=0)
+    with pytest.raises(rlhost.PluginError, match=r"step failed.*status 42 is not an rl_status_t"):
+        env.step(0)
+    with pytest.raises(rlhost.ResetNeeded, match="after a call that failed"):
+        env.step(0)
+    env.reset()  # the env may be reset after a failure
+    good = rlhost.make(os.path.join(TEST_PLUGIN_DIR, "librl_broken_good.so"))
+    assert good.reset(seed=0) == (0, {})
+    obs, reward, terminated, truncated, info = good.step(0)
+    assert good.observation_space.contains(obs) and reward in (0.0, 1.0)
+
+
+def test_no_input_crashes(rlhost):
+    junk = [None, "", b"\x00", [], {}, (), set(), 1e308, -1e308, float("nan"), float("inf"), 2**200, -(2**200),
+            np.empty(0), np.empty((0, 3)), np.full(3, np.nan), np.zeros(10**5), np.array([[[1.0]]]),
+            [[0.0, 1.0], [2.0]], [None], ["1"], np.array([object()]), np.float16(0.5), np.complex64(1),
+            np.datetime64("2020-01-01"), np.array([1, 2], dtype=np.uint64), slice(1), Ellipsis, object()]
+    for plugin, params in [("cartpole", {}), ("pendulum", {}), ("gridworld", {}), ("curling", {"stones": 1})]:
+        env = rlhost.make(plugin, **params)
+        env.reset(seed=0)
+        vec = rlhost.make_vec(plugin, num_envs=2, **params)
+        vec.reset(seed=0)
+        for x in junk:
+            for call in (env.step, vec.step):
+                try:
+                    call(x)
+                except (ValueError, rlhost.ResetNeeded):
+                    pass
+            for bad_seed in (x,):
+                try:
+                    env.reset(seed=bad_seed)
+                except (ValueError, TypeError):
+                    pass
+            try:
+                rlhost.make(plugin, **{**params, "layout" if plugin == "gridworld" else "x": x})
+            except rlhost.ScenarioError:
+                pass
