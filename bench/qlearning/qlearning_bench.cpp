@@ -9,14 +9,22 @@
 //   monolithic_doubles  — that loop with the state, the action and the next
 //                         state passed through memory as doubles, as the
 //                         double-valued calls pass them: what the value
-//                         representation alone costs.
-// Reported: environment steps per second of training; the target ratio is
-// plugins / monolithic.
+//                         representation alone costs;
+//   plugins_streamed    — `plugins` writing episodes.csv as it goes, with the
+//                         agent's training metrics read at every episode's
+//                         end (RunOptions::stream_episodes, as rlhost run);
+//   cli                 — `rlhost run SCENARIO --quiet --out DIR` itself, as a
+//                         process: its training time from DIR/summary.json.
+// Reported: environment steps per second of training; the target ratios are
+// plugins / monolithic and cli / monolithic.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
 #include <chrono>
+#include <cstdlib>
+#include <fstream>
 #include <gridworld_env.hpp>
+#include <nlohmann/json.hpp>
 #include <rl/host/registry.hpp>
 #include <rl/host/runner.hpp>
 #include <rl/host/scenario.hpp>
@@ -30,16 +38,39 @@ namespace {
 const std::string kScenario =
     std::string(RL_SOURCE_DIR) + "/bench/scenarios/frozenlake8x8-q-learning.toml";
 
-void BM_QLearningPlugins(benchmark::State& state, bool discrete_calls) {
+const std::string kOut = std::string(RL_BUILD_DIR) + "/bench_tmp/qlearning";
+
+void BM_QLearningPlugins(benchmark::State& state, int how) {
   const rl::host::Scenario s = rl::host::load_scenario(kScenario);
   rl::host::Registry registry({RL_PLUGIN_DIR});
   rl::host::RunOptions options;
-  options.discrete_calls = discrete_calls;
+  options.discrete_calls = how != 1;
+  options.stream_episodes = how == 2;
+  options.checkpoint_dir = kOut + "-streamed";
   for (auto _ : state) {
     const rl::host::RunResult r = rl::host::run_scenario(s, registry, options);
     state.SetIterationTime(r.train.wall_seconds);
     state.counters["steps"] = static_cast<double>(r.train.steps);
     state.counters["steps_per_second"] = static_cast<double>(r.train.steps) / r.train.wall_seconds;
+  }
+}
+
+// `rlhost run` as a process; its training time as summary.json gives it.
+void BM_QLearningCli(benchmark::State& state, int) {
+  const std::string command = std::string(RL_HOST_EXE) + " run " + kScenario + " --quiet --out " +
+                              kOut + "-cli > /dev/null";
+  for (auto _ : state) {
+    if (std::system(command.c_str()) != 0) {
+      state.SkipWithError("rlhost run failed");
+      return;
+    }
+    std::ifstream in(kOut + "-cli/summary.json");
+    const auto summary = nlohmann::json::parse(in);
+    const double seconds = summary["train"]["wall_seconds"].get<double>();
+    const double steps = summary["train"]["steps"].get<double>();
+    state.SetIterationTime(seconds);
+    state.counters["steps"] = steps;
+    state.counters["steps_per_second"] = steps / seconds;
   }
 }
 
@@ -113,8 +144,10 @@ void BM_QLearningMonolithic(benchmark::State& state, bool doubles) {
       ->Repetitions(7)                           \
       ->ReportAggregatesOnly(true)               \
       ->Unit(benchmark::kMillisecond)
-RL_QLEARNING_BENCH(plugins, BM_QLearningPlugins, true);
-RL_QLEARNING_BENCH(plugins_doubles, BM_QLearningPlugins, false);
+RL_QLEARNING_BENCH(plugins, BM_QLearningPlugins, 0);
+RL_QLEARNING_BENCH(plugins_doubles, BM_QLearningPlugins, 1);
+RL_QLEARNING_BENCH(plugins_streamed, BM_QLearningPlugins, 2);
+RL_QLEARNING_BENCH(cli, BM_QLearningCli, 0);
 RL_QLEARNING_BENCH(monolithic, BM_QLearningMonolithic, false);
 RL_QLEARNING_BENCH(monolithic_doubles, BM_QLearningMonolithic, true);
 

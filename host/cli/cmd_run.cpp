@@ -5,11 +5,13 @@
 #include <filesystem>
 #include <rl/host/checkpoint.hpp>
 #include <rl/host/errors.hpp>
+#include <rl/host/interrupt.hpp>
 #include <rl/host/multi_seed.hpp>
 #include <rl/host/results.hpp>
 #include <rl/host/run.hpp>
 #include <rl/host/runner.hpp>
 #include <rl/host/scenario.hpp>
+#include <rl/host/value_grid.hpp>
 #include <rl/isolation/isolated_source.hpp>
 
 #include "commands.hpp"
@@ -26,6 +28,12 @@ const char* const kRunHelp =
 
 Trains and evaluates as the scenario says, writes DIR (default
 runs/<scenario-name>-<seed>/) and checks the scenario's [expect] table.
+DIR/episodes.csv grows as the run goes (one line per episode; `tail -f`
+works). Ctrl-C (SIGINT) or SIGTERM stops the run at the next episode
+boundary: it writes the episodes so far and summary.json with "status":
+"interrupted", and exits 130 (SIGINT) or 143 (SIGTERM); a second signal ends
+it at once. A plugin failure after the run started also writes what it had
+("status": "failed", the reason) before exiting 3.
 
 By default run loads the agent's library into this process, for speed: that
 is for code you trust, since a crash or a hang in it is a crash or a hang of
@@ -56,39 +64,92 @@ always isolates. A run continued with --resume is isolated as it was started.
   --quiet             no summary on stdout
 )";
 
+// A figure for people: 5 significant digits (host::significant).
+std::string fig(double x) { return host::significant(x, 5); }
+
+void print_summary(const host::Scenario& scenario, const host::RunResult& result,
+                   const std::vector<host::ExpectationResult>& expectations) {
+  std::printf("scenario  %s (seed %llu)\n", scenario.name.c_str(),
+              static_cast<unsigned long long>(scenario.seed));
+  std::printf("env       %s   agent %s\n", result.env_id.c_str(), result.agent_id.c_str());
+  const auto& t = result.train;
+  std::printf("train     %s episodes, %s steps, %s s, %s steps/s\n", fig(t.episodes).c_str(),
+              fig(t.steps).c_str(), host::significant(t.wall_seconds, 4).c_str(),
+              fig(t.wall_seconds > 0 ? t.steps / t.wall_seconds : 0.0).c_str());
+  const auto& e = result.eval;
+  std::printf("eval      %s episodes\n", fig(e.episodes).c_str());
+  if (e.episodes > 0) {
+    std::printf("          %-24s %12s ± %s\n", "return", fig(e.mean_return).c_str(),
+                fig(e.std_return).c_str());
+    std::printf("          %-24s %12s\n", "length", fig(e.mean_length).c_str());
+    for (size_t i = 0; i < result.metric_names.size(); ++i)
+      std::printf("          %-24s %12s\n", result.metric_names[i].c_str(),
+                  fig(e.metric_means[i]).c_str());
+  }
+  for (const auto& x : expectations) {
+    std::string bounds;
+    if (x.expectation.min) bounds += ">= " + fig(*x.expectation.min);
+    if (x.expectation.min && x.expectation.max) bounds += " and ";
+    if (x.expectation.max) bounds += "<= " + fig(*x.expectation.max);
+    std::printf("expect    %-24s %12s  %s  (%s)\n", x.expectation.figure.c_str(),
+                fig(x.value).c_str(), x.passed ? "pass" : "FAIL", bounds.c_str());
+  }
+}
+
+// What --render wrote, or why it wrote nothing.
+void print_renders(const host::RunResult& result, const std::string& out_dir) {
+  if (!result.renders_asked) return;
+  if (result.renders.empty()) {
+    std::printf("render    env '%s' draws no pictures (it has no %s extension); none written\n",
+                result.env_id.c_str(), RL_EXT_ENV_RENDER_PNG);
+    return;
+  }
+  std::string names;
+  for (const auto& r : result.renders) names += (names.empty() ? "" : ", ") + r.first;
+  std::printf("render    %s -> %s\n", names.c_str(), out_dir.c_str());
+}
+
+// A run that stopped after it started: write what it has, say so.
+int stopped(const host::RunStopped& e, const host::Scenario& scenario, const std::string& dir) {
+  host::write_results(dir, scenario, e.partial(), {}, false);
+  std::fprintf(
+      stderr,
+      "rlhost: %s: %s; wrote the %zu finished episodes and summary.json (status %s) to %s\n",
+      e.partial().status == "interrupted" ? "run interrupted" : "run failed", e.what(),
+      e.partial().episodes.size(), e.partial().status.c_str(), dir.c_str());
+  return e.exit_status();
+}
+
 // One run into DIR (and its checkpoints, when asked for).
 int run_one(const host::Scenario& scenario, host::Registry& registry, host::RunOptions options,
             const std::string& out_dir, bool quiet) {
   options.checkpoint_dir = out_dir;
-  const host::RunResult result = host::run_scenario(scenario, registry, options);
-  const auto expectations = host::check_expectations(scenario, result);
+  host::RunResult result;
+  try {
+    result = host::run_scenario(scenario, registry, options);
+  } catch (const host::RunStopped& e) {
+    return stopped(e, scenario, out_dir);
+  }
+  std::vector<host::ExpectationResult> expectations;
+  try {
+    expectations = host::check_expectations(scenario, result);
+  } catch (const host::UsageError& e) {  // a figure that cannot be computed
+    result.status = "failed";
+    result.reason = e.what();
+    host::write_results(out_dir, scenario, result, {}, false);
+    throw;
+  }
   bool passed = true;
   for (const auto& e : expectations) passed = passed && e.passed;
   host::write_results(out_dir, scenario, result, expectations, passed);
 
   if (!quiet) {
-    std::printf("scenario  %s (seed %llu)\n", scenario.name.c_str(),
-                static_cast<unsigned long long>(scenario.seed));
-    std::printf("env       %s   agent %s\n", result.env_id.c_str(), result.agent_id.c_str());
-    std::printf(
-        "train     %lld episodes, %lld steps, %.2f s (%.0f steps/s)\n",
-        static_cast<long long>(result.train.episodes), static_cast<long long>(result.train.steps),
-        result.train.wall_seconds,
-        result.train.wall_seconds > 0 ? result.train.steps / result.train.wall_seconds : 0.0);
-    std::printf("eval      %lld episodes, return %.4f ± %.4f, length %.1f\n",
-                static_cast<long long>(result.eval.episodes), result.eval.mean_return,
-                result.eval.std_return, result.eval.mean_length);
-    for (size_t i = 0; i < result.metric_names.size(); ++i)
-      std::printf("          %s = %.4f\n", result.metric_names[i].c_str(),
-                  result.eval.metric_means[i]);
-    for (const auto& e : expectations) {
-      std::string bounds;
-      if (e.expectation.min) bounds += ">= " + host::format_number(*e.expectation.min);
-      if (e.expectation.min && e.expectation.max) bounds += " and ";
-      if (e.expectation.max) bounds += "<= " + host::format_number(*e.expectation.max);
-      std::printf("expect    %-28s %-12s %s  (%s)\n", e.expectation.figure.c_str(),
-                  host::format_number(e.value).c_str(), e.passed ? "pass" : "FAIL", bounds.c_str());
-    }
+    print_summary(scenario, result, expectations);
+    print_renders(result, out_dir);
+    if (result.grid && result.grid->cols <= 40)
+      std::printf("\n%s\n", host::draw_values(result).c_str());
+    else if (result.values)
+      std::printf("values    v(s) and greedy actions: %s/values.txt\n", out_dir.c_str());
     std::printf("result    %s -> %s\n", passed ? "PASSED" : "FAILED", out_dir.c_str());
   }
   return passed ? host::kExitPassed : host::kExitExpectationFailed;
@@ -127,16 +188,26 @@ int check_only(const host::Scenario& scenario, host::Registry& registry,
 int run_seeds(const host::Scenario& scenario, host::Registry& registry, host::RunOptions options,
               const std::string& out_dir, bool quiet) {
   options.checkpoint_dir = out_dir;
-  const auto runs = host::run_each_seed(scenario, registry, options, [&](const host::SeedRun& run) {
+  size_t finished = 0;
+  std::vector<host::SeedRun> runs;
+  try {
+    runs = host::run_each_seed(scenario, registry, options, [&](const host::SeedRun& run) {
+      host::Scenario one = scenario;
+      one.seed = run.seed;
+      host::write_results(out_dir + "/seed-" + std::to_string(run.seed), one, run.result,
+                          run.expectations, run.passed);
+      ++finished;
+      if (!quiet)
+        std::printf("seed %-6llu eval return %12s ± %-10s (%s)\n",
+                    static_cast<unsigned long long>(run.seed),
+                    fig(run.result.eval.mean_return).c_str(),
+                    fig(run.result.eval.std_return).c_str(), run.passed ? "pass" : "FAIL");
+    });
+  } catch (const host::RunStopped& e) {  // seeds run in order: the one after those finished
     host::Scenario one = scenario;
-    one.seed = run.seed;
-    host::write_results(out_dir + "/seed-" + std::to_string(run.seed), one, run.result,
-                        run.expectations, run.passed);
-    if (!quiet)
-      std::printf("seed %-6llu eval return %.4f ± %.4f  (%s)\n",
-                  static_cast<unsigned long long>(run.seed), run.result.eval.mean_return,
-                  run.result.eval.std_return, run.passed ? "pass" : "FAIL");
-  });
+    one.seed = scenario.seeds.at(finished);
+    return stopped(e, one, out_dir + "/seed-" + std::to_string(one.seed));
+  }
   const auto checks = host::check_across_seeds(scenario, runs);
   bool passed = true;
   for (const auto& c : checks) passed = passed && c.passed;
@@ -145,16 +216,17 @@ int run_seeds(const host::Scenario& scenario, host::Registry& registry, host::Ru
     std::vector<double> returns;
     for (const auto& r : runs) returns.push_back(r.result.eval.mean_return);
     const auto m = host::mean_std(returns);
-    std::printf("eval.mean_return across %zu seeds: %.4g ± %.2g\n", runs.size(), m.mean, m.std);
+    std::printf("eval.mean_return across %zu seeds: %s ± %s\n", runs.size(), fig(m.mean).c_str(),
+                host::significant(m.std, 3).c_str());
     for (const auto& c : checks) {
       if (c.expectation.per_seed)
-        std::printf("expect    %-28s %lld of %zu seeds pass (need %lld)  %s\n",
+        std::printf("expect    %-24s %lld of %zu seeds pass (need %lld)  %s\n",
                     c.expectation.figure.c_str(), static_cast<long long>(c.seeds_passed),
                     runs.size(), static_cast<long long>(c.seeds_needed),
                     c.passed ? "pass" : "FAIL");
       else
-        std::printf("expect    %-28s mean %-12s %s\n", c.expectation.figure.c_str(),
-                    host::format_number(c.mean).c_str(), c.passed ? "pass" : "FAIL");
+        std::printf("expect    %-24s mean %12s  %s\n", c.expectation.figure.c_str(),
+                    fig(c.mean).c_str(), c.passed ? "pass" : "FAIL");
     }
     std::printf("result    %s -> %s\n", passed ? "PASSED" : "FAILED", out_dir.c_str());
   }
@@ -275,6 +347,8 @@ int cmd_run(Args& args, const Globals& globals) {
               (scenario.seeds.empty() ? std::to_string(scenario.seed) : std::string("seeds"));
   if (options.checkpoint_every > 0 && !options.resume)
     record_invocation(out_dir, scenario_path, overrides, options, isolate);
+  options.stream_episodes = true;
+  host::install_interrupt_handlers();
   try {
     if (!scenario.seeds.empty()) return run_seeds(scenario, registry, options, out_dir, quiet);
     return run_one(scenario, registry, options, out_dir, quiet);

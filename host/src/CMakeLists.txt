@@ -7,9 +7,11 @@ find_package(nlohmann_json 3 REQUIRED)
 # private.
 add_library(rl_host STATIC
   checkpoint.cpp
+  episode_log.cpp
   episodes.cpp
   handles.cpp
   host_services.cpp
+  interrupt.cpp
   multi_seed.cpp
   params.cpp
   plugin_library.cpp
@@ -20,6 +22,7 @@ add_library(rl_host STATIC
   scenario.cpp
   spaces.cpp
   status.cpp
+  value_grid.cpp
   suggest.cpp)
 add_library(rl::host ALIAS rl_host)
 # rl/host/version.hpp: the one place the host's version is written down.

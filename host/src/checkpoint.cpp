@@ -15,7 +15,7 @@ namespace rl::host {
 
 namespace {
 
-constexpr char kMagic[] = "rlhost-checkpoint/1";
+constexpr char kMagic[] = "rlhost-checkpoint/2";
 
 class Writer {
  public:
@@ -87,14 +87,22 @@ void write_record(Writer& w, const EpisodeRecord& e) {
   w.pod(e.steps);
   w.pod(e.episode_return);
   for (double m : e.metrics) w.pod(m);
+  w.pod(e.end);
+  w.pod(e.total_steps);
+  w.pod(e.wall_seconds);
+  for (double m : e.agent_metrics) w.pod(m);
 }
 
-EpisodeRecord read_record(Reader& r, uint64_t metrics) {
-  EpisodeRecord e{true, 0, 0, 0.0, {}};
+EpisodeRecord read_record(Reader& r, uint64_t metrics, uint64_t agent_metrics) {
+  EpisodeRecord e{true, 0, 0, 0.0, {}, RL_EPISODE_TIME_LIMIT, 0, 0.0, {}};
   e.index = r.pod<int64_t>();
   e.steps = r.pod<int64_t>();
   e.episode_return = r.pod<double>();
   for (uint64_t k = 0; k < metrics; ++k) e.metrics.push_back(r.pod<double>());
+  e.end = r.pod<uint32_t>();
+  e.total_steps = r.pod<int64_t>();
+  e.wall_seconds = r.pod<double>();
+  for (uint64_t k = 0; k < agent_metrics; ++k) e.agent_metrics.push_back(r.pod<double>());
   return e;
 }
 
@@ -123,6 +131,7 @@ void write_checkpoint(const std::string& run_dir, const TrainCheckpoint& c,
   w.pod(c.wall_seconds);
   w.pod<uint64_t>(episodes.size());
   w.pod<uint64_t>(episodes.empty() ? 0 : episodes.front().metrics.size());
+  w.pod<uint64_t>(episodes.empty() ? 0 : episodes.front().agent_metrics.size());
   w.text(c.agent_state);
   write_file_atomic(checkpoint_path(run_dir), w.take());
 }
@@ -131,6 +140,10 @@ std::optional<TrainCheckpoint> read_checkpoint(const std::string& run_dir) {
   const std::string file = checkpoint_path(run_dir);
   if (!fs::exists(file)) return std::nullopt;
   const std::string bytes = read_file(file);
+  if (bytes.rfind("rlhost-checkpoint/", 0) == 0 &&
+      bytes.compare(0, sizeof kMagic, kMagic, sizeof kMagic) != 0)
+    throw UsageError(file + ": written by another version of rlhost (its format is not " + kMagic +
+                     "); it cannot be resumed");
   if (bytes.compare(0, sizeof kMagic, kMagic, sizeof kMagic) != 0)
     throw UsageError(file + ": not an rlhost checkpoint (it does not start with " + kMagic + ")");
   Reader r(bytes, file);
@@ -143,13 +156,15 @@ std::optional<TrainCheckpoint> read_checkpoint(const std::string& run_dir) {
   c.wall_seconds = r.pod<double>();
   const auto count = r.pod<uint64_t>();
   const auto metrics = r.pod<uint64_t>();
+  const auto agent_metrics = r.pod<uint64_t>();
   c.agent_state = r.text();
   r.finish();
 
   const std::string records_file = records_path(run_dir);
   const std::string record_bytes = read_file(records_file);
   Reader rr(record_bytes, records_file);
-  for (uint64_t i = 0; i < count; ++i) c.episodes.push_back(read_record(rr, metrics));
+  for (uint64_t i = 0; i < count; ++i)
+    c.episodes.push_back(read_record(rr, metrics, agent_metrics));
   return c;
 }
 

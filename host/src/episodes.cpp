@@ -158,7 +158,7 @@ EpisodeRecord EpisodeRunner::run(bool training, int64_t index, int64_t max_steps
              "reset");
   require_ok(agent_->begin_episode(agent_, training, &err), err, agent_name_, "begin_episode");
 
-  EpisodeRecord rec{training, index, 0, 0.0, {}};
+  EpisodeRecord rec{training, index, 0, 0.0, {}, RL_EPISODE_TIME_LIMIT, 0, 0.0, {}};
   const int64_t limit = step_budget >= 0 ? std::min(max_steps, step_budget) : max_steps;
   const rl_step_result_t r =
       discrete_env_ != nullptr
@@ -171,6 +171,7 @@ EpisodeRecord EpisodeRunner::run(bool training, int64_t index, int64_t max_steps
     reason = RL_EPISODE_TRUNCATED;
   else if (step_budget >= 0 && rec.steps >= step_budget && step_budget < max_steps)
     reason = RL_EPISODE_ABORTED;
+  rec.end = reason;
   require_ok(agent_->end_episode(agent_, reason, &err), err, agent_name_, "end_episode");
   return rec;
 }

@@ -61,11 +61,7 @@ std::vector<AcrossSeeds> check_across_seeds(const Scenario& s, const std::vector
 
 namespace {
 
-std::string pm(const MeanStd& m) {
-  char buf[96];
-  std::snprintf(buf, sizeof buf, "%.4g ± %.2g", m.mean, m.std);
-  return buf;
-}
+std::string pm(const MeanStd& m) { return significant(m.mean, 5) + " ± " + significant(m.std, 3); }
 
 nlohmann::ordered_json finite(double x) {
   return std::isfinite(x) ? nlohmann::ordered_json(x) : nlohmann::ordered_json(nullptr);

@@ -6,8 +6,10 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <rl/host/episode_log.hpp>
 #include <rl/host/errors.hpp>
 #include <rl/host/results.hpp>
+#include <rl/host/value_grid.hpp>
 #include <rl/host/version.hpp>
 #include <sstream>
 
@@ -40,6 +42,19 @@ void write_file_atomic(const std::string& path, const std::string& content) {
     std::remove(tmp.c_str());
     throw UsageError("cannot move '" + tmp + "' to '" + path + "': " + ec.message());
   }
+}
+
+std::string significant(double x, int digits) {
+  if (std::isnan(x)) return "nan";
+  if (std::isinf(x)) return x > 0 ? "inf" : "-inf";
+  char buf[64];
+  // Integers, and numbers of more than `digits` integer digits, rounded to
+  // whole units ("20000", "1776498", not "2e+04", "1.7765e+06").
+  if (std::abs(x) < 1e15 && (x == std::floor(x) || std::abs(x) >= std::pow(10.0, digits)))
+    std::snprintf(buf, sizeof buf, "%.0f", x);
+  else
+    std::snprintf(buf, sizeof buf, "%.*g", digits, x);
+  return buf;
 }
 
 namespace {
@@ -115,6 +130,8 @@ std::string summary_json(const Scenario& s, const RunResult& r,
     expect.push_back(x);
   }
   j["expect"] = expect;
+  j["status"] = r.status;
+  if (!r.reason.empty()) j["reason"] = r.reason;
   j["passed"] = passed;
   j["host_version"] = kVersion;
   j["abi_version"] = std::to_string(RL_ABI_VERSION_MAJOR) + "." +
@@ -124,16 +141,8 @@ std::string summary_json(const Scenario& s, const RunResult& r,
 }
 
 std::string episodes_csv(const RunResult& r) {
-  std::string out = "phase,episode,steps,return";
-  for (const auto& m : r.metric_names) out += "," + m;
-  out += "\n";
-  for (const auto& e : r.episodes) {
-    out += e.training ? "train," : "eval,";
-    out += std::to_string(e.index) + "," + std::to_string(e.steps) + "," +
-           format_number(e.episode_return);
-    for (double m : e.metrics) out += "," + format_number(m);
-    out += "\n";
-  }
+  std::string out = episodes_csv_header(r.metric_names, r.agent_metric_names);
+  for (const auto& e : r.episodes) append_episode_line(out, e);
   return out;
 }
 
@@ -145,7 +154,10 @@ void write_results(const std::string& dir, const Scenario& s, const RunResult& r
   fs::create_directories(dir, ec);
   if (ec) throw UsageError("cannot create the output folder '" + dir + "': " + ec.message());
   const fs::path d(dir);
-  write_file_atomic((d / "episodes.csv").string(), episodes_csv(r));
+  // Written as the run went (RunOptions::stream_episodes), or now.
+  const fs::path streamed(r.episodes_streamed_to);
+  if (r.episodes_streamed_to.empty() || !fs::equivalent(streamed, d / "episodes.csv", ec))
+    write_file_atomic((d / "episodes.csv").string(), episodes_csv(r));
   if (r.values && r.policy) {
     std::string values = "state,value\n", policy = "state,action\n";
     for (size_t i = 0; i < r.values->size(); ++i) {
@@ -154,6 +166,7 @@ void write_results(const std::string& dir, const Scenario& s, const RunResult& r
     }
     write_file_atomic((d / "values.csv").string(), values);
     write_file_atomic((d / "policy.csv").string(), policy);
+    write_file_atomic((d / "values.txt").string(), draw_values(r));
   }
   for (const auto& [name, png] : r.renders) write_file_atomic((d / name).string(), png);
   // Last, so that its presence means the folder is complete.

@@ -4,10 +4,12 @@
 #include <rl/host/calls.hpp>
 #include <rl/host/checkpoint.hpp>
 #include <rl/host/errors.hpp>
+#include <rl/host/interrupt.hpp>
 #include <rl/host/run.hpp>
 #include <rl/host/seeds.hpp>
 #include <rl/host/spaces.hpp>
 #include <rl/host/status.hpp>
+#include <rl/host/value_grid.hpp>
 #include <rl/sdk/streams.hpp>
 
 #include "progress.hpp"
@@ -264,6 +266,43 @@ Run::Run(const Scenario& s, Registry& registry, const RunOptions& options)
   if (options.checkpoint_every > 0 && find_extension<rl_agent_state_t>(*agent_) == nullptr)
     throw UsageError("--checkpoint-every: " + agent_name_ + " has no state extension (" +
                      RL_EXT_AGENT_STATE + "), so its runs cannot be checkpointed");
+  // The agent's training metrics: their names fix episodes.csv's columns.
+  agent_metrics_ = find_extension<rl_agent_metrics_t>(*agent_);
+  std::vector<double> ignored;
+  current_agent_metrics(ignored);
+  for (const auto& m : agent_metric_buffer_) out_.agent_metric_names.emplace_back(m.name);
+  start_ = Clock::now();
+}
+
+void Run::current_agent_metrics(std::vector<double>& out) {
+  if (agent_metrics_ == nullptr) return;
+  if (agent_metric_buffer_.empty()) agent_metric_buffer_.resize(16);
+  size_t count = 0;
+  rl_error_t err{};
+  require_ok(read_counted(agent_metric_buffer_, count, err,
+                          [&](rl_metric_t* m, size_t capacity, size_t* n, rl_error_t* e) {
+                            return agent_metrics_->metrics(agent_.get(), m, capacity, n, e);
+                          }),
+             err, agent_name_, "training metrics");
+  if (count > agent_metric_buffer_.size())
+    throw PluginError(agent_name_ + ": training metrics: it reported " + std::to_string(count) +
+                      " metrics into a buffer of " + std::to_string(agent_metric_buffer_.size()));
+  agent_metric_buffer_.resize(count);
+  if (!out_.agent_metric_names.empty() && count != out_.agent_metric_names.size())
+    throw PluginError(agent_name_ + ": its training metrics changed their number from " +
+                      std::to_string(out_.agent_metric_names.size()) + " to " +
+                      std::to_string(count));
+  out.reserve(count);
+  for (const auto& m : agent_metric_buffer_) out.push_back(m.value);
+}
+
+// episodes.csv from the first episode on (a resumed run's earlier ones too).
+void Run::open_log() {
+  if (!options_.stream_episodes || log_) return;
+  log_ = std::make_unique<EpisodeLog>(
+      options_.checkpoint_dir, episodes_csv_header(out_.metric_names, out_.agent_metric_names),
+      out_.episodes);
+  out_.episodes_streamed_to = log_->path();
 }
 
 Run::~Run() = default;
@@ -280,12 +319,18 @@ bool Run::resume() {
   return true;
 }
 
-void Run::finish_episode(EpisodeRecord rec) {
+void Run::finish_episode(EpisodeRecord rec, int64_t total_steps) {
   const auto m = episode_metrics(env_.get(), env_name_);
   if (m.size() != out_.metric_names.size())
     throw PluginError(env_name_ + ": episode_metrics changed its number of metrics");
   for (const auto& x : m) rec.metrics.push_back(x.value);
+  current_agent_metrics(rec.agent_metrics);
+  const auto now = Clock::now();
+  rec.total_steps = total_steps;
+  rec.wall_seconds = wall_before_ + std::chrono::duration<double>(now - start_).count();
+  if (log_) log_->append(rec, now);
   out_.episodes.push_back(std::move(rec));
+  if (const int signal = interrupt_signal(); signal != 0) throw Interrupted(signal);
 }
 
 bool Run::train() {
@@ -298,6 +343,7 @@ bool Run::train() {
                     by_steps);
   RecentReturns recent;
   for (const auto& e : out_.episodes) recent.add(e.episode_return);
+  open_log();
   const auto start = Clock::now();
   while (training_left()) {
     EpisodeRecord rec =
@@ -305,7 +351,7 @@ bool Run::train() {
     ++episode_;
     steps_ += rec.steps;
     recent.add(rec.episode_return);
-    finish_episode(std::move(rec));
+    finish_episode(std::move(rec), steps_);
     progress.update(episode_, steps_, recent.mean());
     if (checkpoints.due(steps_)) {
       checkpoints.write(*this, wall_before_ + seconds_since(start));
@@ -321,11 +367,14 @@ bool Run::train() {
       summarise(out_.episodes, true, out_.metric_names.size(), wall_before_ + seconds_since(start));
   out_.train_last_mean_return = last_mean_return(out_.episodes, out_.train.episodes);
   read_agent_metrics(agent_.get(), agent_name_, out_);
+  trained_ = true;
   return true;
 }
 
 void Run::evaluate() {
   Progress progress(options_.progress, "eval", s_.eval_episodes, false);
+  open_log();
+  out_.renders_asked = options_.render_episodes > 0;
   const auto start = Clock::now();
   int64_t steps = 0;
   for (int64_t k = 0; k < s_.eval_episodes; ++k) {
@@ -337,23 +386,56 @@ void Run::evaluate() {
       if (!png.empty())
         out_.renders.emplace_back("eval-" + std::to_string(k) + ".png", std::move(png));
     }
-    finish_episode(std::move(rec));
+    finish_episode(std::move(rec), steps);
   }
   progress.finish();
   out_.eval = summarise(out_.episodes, false, out_.metric_names.size(), seconds_since(start));
   read_tabular_values(agent_.get(), agent_name_, out_);
+  if (out_.values && !out_.episodes.empty())
+    out_.grid = value_grid(env_.get(), env_name_, out_.values->size(), act_space_);
+  if (log_) log_->flush();
 }
 
 RunResult Run::result() && { return std::move(out_); }
 
+RunResult Run::stopped(std::string status, std::string reason) && {
+  if (log_) log_->flush();
+  const double wall = wall_before_ + seconds_since(start_);
+  if (!trained_) {  // stopped in training
+    out_.train = summarise(out_.episodes, true, out_.metric_names.size(), wall);
+    out_.train_last_mean_return = last_mean_return(out_.episodes, out_.train.episodes);
+  } else {
+    out_.eval =
+        summarise(out_.episodes, false, out_.metric_names.size(), wall - out_.train.wall_seconds);
+  }
+  out_.status = std::move(status);
+  out_.reason = std::move(reason);
+  return std::move(out_);
+}
+
+RunStopped::RunStopped(RunResult partial, int exit_status)
+    : std::runtime_error(partial.reason),
+      partial_(std::make_shared<const RunResult>(std::move(partial))),
+      exit_status_(exit_status) {}
+
 RunResult run_scenario(const Scenario& s, Registry& registry, const RunOptions& options) {
   Run run(s, registry, options);
-  if (options.resume) run.resume();
-  if (!run.train())
-    throw Halted("halted after the checkpoint at training step " +
-                 std::to_string(run.train_steps()) + " (" + std::to_string(run.train_episodes()) +
-                 " episodes)");
-  run.evaluate();
+  try {
+    if (options.resume) run.resume();
+    if (!run.train())
+      throw Halted("halted after the checkpoint at training step " +
+                   std::to_string(run.train_steps()) + " (" + std::to_string(run.train_episodes()) +
+                   " episodes)");
+    run.evaluate();
+  } catch (const Interrupted& e) {
+    throw RunStopped(std::move(run).stopped("interrupted", e.what()), e.exit_status());
+  } catch (const PluginError& e) {
+    // A signal that also reached an isolated worker shows as its failure.
+    if (const int signal = interrupt_signal(); signal != 0)
+      throw RunStopped(std::move(run).stopped("interrupted", Interrupted(signal).what()),
+                       Interrupted(signal).exit_status());
+    throw RunStopped(std::move(run).stopped("failed", e.what()), kExitPluginFailed);
+  }
   return std::move(run).result();
 }
 

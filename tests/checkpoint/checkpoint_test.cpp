@@ -1,6 +1,6 @@
 // rlhost run --checkpoint-every N / --resume DIR: a run stopped at a
 // checkpoint (--halt-after, or killed) and resumed writes the same
-// episodes.csv, byte for byte, and the same summary apart from wall times.
+// episodes.csv and the same summary apart from wall times.
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -11,6 +11,7 @@
 #include <sstream>
 #include <thread>
 
+#include "../support/csv.hpp"
 #include "run_helpers.hpp"
 
 namespace fs = std::filesystem;
@@ -47,6 +48,9 @@ void check_same_results(const std::string& resumed, const std::string& whole) {
     if (name == "summary.json")
       CHECK(summary_without_times(resumed + "/" + fs::path(rel).parent_path().string()) ==
             summary_without_times(e.path().parent_path().string()));
+    else if (name == "episodes.csv")
+      CHECK(rl::test::episodes_without_times(read_text(resumed + "/" + rel)) ==
+            rl::test::episodes_without_times(read_text(e.path().string())));
     else if (e.is_regular_file())
       CHECK(read_text(resumed + "/" + rel) == read_text(e.path().string()));
   }
@@ -147,7 +151,8 @@ TEST_CASE("checkpoint: a run killed with SIGKILL resumes from its last checkpoin
   const Outcome b = rlhost("run --resume " + parts + " --quiet");
   INFO(b.output);
   REQUIRE(b.exit_status == a.exit_status);
-  CHECK(read_text(parts + "/episodes.csv") == read_text(whole + "/episodes.csv"));
+  CHECK(rl::test::episodes_without_times(read_text(parts + "/episodes.csv")) ==
+        rl::test::episodes_without_times(read_text(whole + "/episodes.csv")));
 }
 
 TEST_CASE("checkpoint: an isolated run resumes isolated, with the same results", "[checkpoint]") {
@@ -166,7 +171,8 @@ TEST_CASE("checkpoint: an isolated run resumes isolated, with the same results",
   REQUIRE(second.exit_status == a.exit_status);
   // (values.csv and policy.csv need the tabular-values extension, which the
   // isolated proxy does not carry.)
-  CHECK(read_text(parts + "/episodes.csv") == read_text(whole + "/episodes.csv"));
+  CHECK(rl::test::episodes_without_times(read_text(parts + "/episodes.csv")) ==
+        rl::test::episodes_without_times(read_text(whole + "/episodes.csv")));
   CHECK(summary_without_times(parts) == summary_without_times(whole));
 }
 

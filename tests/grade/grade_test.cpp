@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "../isolation/cli.hpp"
+#include "../support/csv.hpp"
 
 namespace fs = std::filesystem;
 using json = nlohmann::json;
@@ -280,11 +281,13 @@ TEST_CASE("run --isolate: the same results as in process, a breach names its ver
           0);
   REQUIRE(sh(kHost + " run " + scenario + " --agent " + good + " --isolate --out " + out +
              "/there --quiet") == 0);
-  CHECK(read(out + "/here/episodes.csv") == read(out + "/there/episodes.csv"));
+  CHECK(rl::test::episodes_without_times(read(out + "/here/episodes.csv")) ==
+        rl::test::episodes_without_times(read(out + "/there/episodes.csv")));
   // The scenario's [run] table does the same.
   REQUIRE(sh(kHost + " run " + scenario + " --agent " + good +
              " --set run.isolation=process --out " + out + "/table --quiet") == 0);
-  CHECK(read(out + "/here/episodes.csv") == read(out + "/table/episodes.csv"));
+  CHECK(rl::test::episodes_without_times(read(out + "/here/episodes.csv")) ==
+        rl::test::episodes_without_times(read(out + "/table/episodes.csv")));
 
   CHECK(sh(kHost + " run " + scenario + " --agent " + kSubs +
            "/libsub_segv_act.so --isolate --out " + out + "/segv --quiet 2> " + out +
@@ -334,7 +337,8 @@ TEST_CASE("run --isolate: an agent given by id is found by inspecting the plugin
   const int there = sh(kHost + " run " + scenario + " --isolate --out " + out + "/there --quiet");
   REQUIRE(here <= 1);  // ran (the expectations are for submissions, not for this agent)
   CHECK(there == here);
-  const std::string a = read(out + "/here/episodes.csv"), b = read(out + "/there/episodes.csv");
+  const std::string a = rl::test::episodes_without_times(read(out + "/here/episodes.csv"));
+  const std::string b = rl::test::episodes_without_times(read(out + "/there/episodes.csv"));
   REQUIRE_FALSE(a.empty());
   CHECK(a == b);
   CHECK(read(out + "/there/summary.json").find("\"agent\": \"q_learning\"") != std::string::npos);

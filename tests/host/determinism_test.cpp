@@ -1,8 +1,9 @@
-// Same scenario and seed: byte-identical episodes.csv and summary.json
-// (apart from the wall-clock figures).
+// Same scenario and seed: identical episodes.csv and summary.json (apart
+// from the wall-clock figures).
 #include <catch2/catch.hpp>
 #include <sstream>
 
+#include "../support/csv.hpp"
 #include "run_helpers.hpp"
 
 namespace {
@@ -43,10 +44,10 @@ TEST_CASE("same scenario and seed give identical results, another seed differs")
     REQUIRE(r.exit_status == 0);
   }
   REQUIRE(rlhost("run " + dir + "/s.toml --quiet --seed 8 --out " + dir + "/c").exit_status == 0);
-  const auto a = read_text(dir + "/a/episodes.csv");
+  const auto a = rl::test::episodes_without_times(read_text(dir + "/a/episodes.csv"));
   REQUIRE(a.size() > 1000);
-  REQUIRE(a == read_text(dir + "/b/episodes.csv"));
+  REQUIRE(a == rl::test::episodes_without_times(read_text(dir + "/b/episodes.csv")));
   REQUIRE(without_times(read_text(dir + "/a/summary.json")) ==
           without_times(read_text(dir + "/b/summary.json")));
-  REQUIRE(a != read_text(dir + "/c/episodes.csv"));
+  REQUIRE(a != rl::test::episodes_without_times(read_text(dir + "/c/episodes.csv")));
 }

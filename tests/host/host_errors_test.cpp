@@ -149,7 +149,11 @@ TEST_CASE("an agent returning an action outside its space fails the run with exi
   REQUIRE_THAT(r.output,
                Catch::Contains("returned the action 5, outside the action space discrete(5)"));
   REQUIRE_THAT(r.output, Catch::Contains("step 3"));
-  REQUIRE_FALSE(std::filesystem::exists(dir + "/out/summary.json"));
+  // The run had started: what it had is written, with why it failed.
+  const std::string summary = read_text(dir + "/out/summary.json");
+  CHECK_THAT(summary, Catch::Contains("\"status\": \"failed\""));
+  CHECK_THAT(summary, Catch::Contains("outside the action space discrete(5)"));
+  CHECK(std::filesystem::exists(dir + "/out/episodes.csv"));
 }
 
 TEST_CASE("the integer calls check actions and states as the double-valued ones do") {
@@ -175,7 +179,7 @@ TEST_CASE("the integer calls check actions and states as the double-valued ones 
   CHECK(r.exit_status == 3);
   CHECK_THAT(r.output, Catch::Contains("environment 'bad_state': step returned the observation 4, "
                                        "outside the observation space discrete(4)"));
-  CHECK_FALSE(std::filesystem::exists(dir + "/out2/summary.json"));
+  CHECK_THAT(read_text(dir + "/out2/summary.json"), Catch::Contains("\"status\": \"failed\""));
 }
 
 TEST_CASE("a plugin's create refusal of --set parameters is a bad scenario, exit 2") {

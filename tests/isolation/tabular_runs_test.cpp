@@ -5,6 +5,7 @@
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
+#include "../support/csv.hpp"
 #include "cli.hpp"
 
 using json = nlohmann::json;
@@ -30,7 +31,8 @@ void same_both_ways(const std::string& name, const std::string& scenario, const 
     INFO(file);
     const std::string here = read(out + "/here/" + file);
     CHECK(here.size() > 20);  // written, with rows
-    CHECK(here == read(out + "/there/" + file));
+    CHECK(rl::test::episodes_without_times(here) ==
+          rl::test::episodes_without_times(read(out + "/there/" + file)));
   }
   const json here = json::parse(read(out + "/here/summary.json"));
   const json there = json::parse(read(out + "/there/summary.json"));

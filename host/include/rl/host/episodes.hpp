@@ -20,9 +20,14 @@ namespace rl::host {
 struct EpisodeRecord {
   bool training;
   int64_t index;
-  int64_t steps;
+  int64_t steps;  // the episode's length
   double episode_return;
-  std::vector<double> metrics;  // in RunResult::metric_names order
+  std::vector<double> metrics;           // in RunResult::metric_names order
+  uint32_t end = RL_EPISODE_TIME_LIMIT;  // how it ended: an rl_episode_end_t
+  // Filled in by rl::host::Run (rl/host/run.hpp) as the episode is recorded:
+  int64_t total_steps = 0;            // steps of its phase so far, this episode's included
+  double wall_seconds = 0.0;          // since the run started (before a resume included)
+  std::vector<double> agent_metrics;  // in RunResult::agent_metric_names order, at its end
 };
 
 class EpisodeRunner {

@@ -10,10 +10,12 @@
 
 #include <rl/plugin.h>
 
+#include <chrono>
 #include <cstdint>
 #include <memory>
 #include <optional>
 #include <rl/host/agent_source.hpp>
+#include <rl/host/episode_log.hpp>
 #include <rl/host/episodes.hpp>
 #include <rl/host/handles.hpp>
 #include <rl/host/host_services.hpp>
@@ -55,10 +57,15 @@ class Run {
   void evaluate();
 
   RunResult result() &&;
+  // What the run has so far, with status ("interrupted", "failed") and the
+  // reason: for a run that stopped early.
+  RunResult stopped(std::string status, std::string reason) &&;
 
  private:
   class Checkpointer;
-  void finish_episode(EpisodeRecord rec);
+  void finish_episode(EpisodeRecord rec, int64_t total_steps);
+  void open_log();
+  void current_agent_metrics(std::vector<double>& out);
 
   const Scenario& s_;
   const RunOptions& options_;
@@ -75,6 +82,11 @@ class Run {
   std::optional<EpisodeRunner> episodes_;
   int64_t episode_ = 0, steps_ = 0;  // training so far
   double wall_before_ = 0.0;         // training time before a resume
+  std::chrono::steady_clock::time_point start_;
+  const rl_agent_metrics_t* agent_metrics_ = nullptr;
+  std::vector<rl_metric_t> agent_metric_buffer_;
+  std::unique_ptr<EpisodeLog> log_;  // options.stream_episodes
+  bool trained_ = false;             // train() finished
 };
 
 }  // namespace rl::host

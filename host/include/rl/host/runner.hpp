@@ -25,6 +25,16 @@ struct PhaseSummary {
   std::vector<double> metric_means;  // per env metric
 };
 
+// A tabular agent's values and greedy actions laid out as the environment
+// draws its grid (rl/host/value_grid.hpp).
+struct ValueGrid {
+  int64_t rows = 0, cols = 0;
+  std::vector<std::string> cells;   // the environment's character for each state ("S", "G", ...)
+  std::vector<std::string> arrows;  // per action: "↑" ... or its number when unknown
+  std::vector<bool> ended;          // per state: every action ends the episode there
+  std::string arrows_from;          // how the arrows were found
+};
+
 struct RunResult {
   std::string env_id, agent_id, env_file, agent_file;
   std::vector<std::pair<std::string, std::string>> env_params, agent_params;  // name, JSON text
@@ -37,6 +47,14 @@ struct RunResult {
   std::optional<std::vector<double>> values;                  // tabular agents
   std::optional<std::vector<int64_t>> policy;
   std::vector<std::pair<std::string, std::string>> renders;  // file name, PNG bytes
+  bool renders_asked = false;                                // options.render_episodes > 0
+  std::vector<std::string> agent_metric_names;  // the agent's training metrics, fixed at start
+  std::string episodes_streamed_to;             // the episodes.csv written as the run went
+  std::optional<ValueGrid> grid;                // tabular values drawn as the env's grid
+  // "completed", or "interrupted" / "failed" for a run that stopped early
+  // (RunStopped), with the reason.
+  std::string status = "completed";
+  std::string reason;
 };
 
 struct RunOptions {
@@ -57,6 +75,8 @@ struct RunOptions {
   // both plugins offer it (RL_EXT_ENV_DISCRETE, RL_EXT_AGENT_DISCRETE); off:
   // always the double-valued calls (tests and benchmarks compare the two).
   bool discrete_calls = true;
+  // Write checkpoint_dir/episodes.csv as the run goes (rl/host/episode_log.hpp).
+  bool stream_episodes = false;
 };
 
 // Thrown by run_scenario when options.halt_after checkpoints were written
@@ -66,8 +86,24 @@ class Halted : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// Thrown by run_scenario when a run stops after it started: interrupted by
+// SIGINT / SIGTERM (rl/host/interrupt.hpp), or failed (a plugin error). It
+// holds what the run had: the episodes so far, status "interrupted" or
+// "failed" and the reason, for write_results (rl/host/results.hpp).
+class RunStopped : public std::runtime_error {
+ public:
+  RunStopped(RunResult partial, int exit_status);
+  const RunResult& partial() const { return *partial_; }
+  int exit_status() const { return exit_status_; }  // 128 + signal, or kExitPluginFailed
+
+ private:
+  std::shared_ptr<const RunResult> partial_;
+  int exit_status_;
+};
+
 // Runs the scenario (through rl::host::Run, rl/host/run.hpp). Throws
-// UsageError for scenario problems, PluginError for plugin failures.
+// UsageError for scenario problems and PluginError for plugin failures found
+// before the first episode, RunStopped for a run that stopped after it.
 RunResult run_scenario(const Scenario& scenario, Registry& registry, const RunOptions& options);
 
 // Every figure an expectation may name, computed from the result.
