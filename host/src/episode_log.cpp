@@ -15,13 +15,29 @@ void append_integer(std::string& out, int64_t x) {
   out.append(buf, r.ptr);
 }
 
+// The shortest text that reads back as x (rl::sdk::format_number).
 void append_number(std::string& out, double x) {
+  // Whole numbers below 10^5 (counts, flags, most rewards), the common case:
+  // as integers, which is what to_chars gives them (from 10^5 on it may
+  // prefer "1e+05"), only faster.
+  if (x > -1e5 && x < 1e5 && x == static_cast<double>(static_cast<int64_t>(x)) &&
+      !(x == 0 && std::signbit(x))) {
+    append_integer(out, static_cast<int64_t>(x));
+    return;
+  }
   if (std::isnan(x)) {
     out += "nan";
     return;
   }
   char buf[32];
   const auto r = std::to_chars(buf, buf + sizeof buf, x);
+  out.append(buf, r.ptr);
+}
+
+// Seconds to the microsecond ("0.000214", "12.345678").
+void append_seconds(std::string& out, double x) {
+  char buf[48];
+  const auto r = std::to_chars(buf, buf + sizeof buf, x, std::chars_format::fixed, 6);
   out.append(buf, r.ptr);
 }
 
@@ -56,7 +72,7 @@ void append_episode_line(std::string& out, const EpisodeRecord& e) {
   out += ',';
   append_integer(out, e.total_steps);
   out += ',';
-  append_number(out, e.wall_seconds);
+  append_seconds(out, e.wall_seconds);
   out += ',';
   append_number(out, e.episode_return);
   out += ',';

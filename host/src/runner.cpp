@@ -404,10 +404,9 @@ RunResult Run::stopped(std::string status, std::string reason) && {
   if (!trained_) {  // stopped in training
     out_.train = summarise(out_.episodes, true, out_.metric_names.size(), wall);
     out_.train_last_mean_return = last_mean_return(out_.episodes, out_.train.episodes);
-  } else {
-    out_.eval =
-        summarise(out_.episodes, false, out_.metric_names.size(), wall - out_.train.wall_seconds);
   }
+  out_.eval = summarise(out_.episodes, false, out_.metric_names.size(),
+                        trained_ ? wall - out_.train.wall_seconds : 0.0);
   out_.status = std::move(status);
   out_.reason = std::move(reason);
   return std::move(out_);

@@ -11,7 +11,8 @@ add_library(rl_test_no_entry MODULE plugins/no_entry.c)
 set_target_properties(rl_test_no_entry PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/test_plugins)
 
 rl_add_test(test_host
-  SOURCES host_errors_test.cpp host_unit_test.cpp determinism_test.cpp interrupt_test.cpp
+  SOURCES host_errors_test.cpp host_unit_test.cpp determinism_test.cpp episode_log_test.cpp
+          interrupt_test.cpp
           run_helpers.cpp
   LIBRARIES rl::host rl::host_internal
   DEPENDS rlhost rl_test_abi_mismatch rl_test_bad_action rl_test_bad_discrete_action

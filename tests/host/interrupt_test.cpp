@@ -108,3 +108,42 @@ TEST_CASE("run: SIGTERM stops the run as SIGINT does, exit 143") {
   const auto rows = split(read_text(out + "/episodes.csv"), '\n');
   CHECK(static_cast<int64_t>(rows.size()) == summary["train"]["episodes"].get<int64_t>() + 1);
 }
+
+TEST_CASE("run: an expectation that cannot be computed still leaves the episodes and a summary") {
+  // An agent metric the agent does not have: known only once it has trained.
+  const auto dir = temp_dir("failed_expectation");
+  const auto r = rlhost("run " + kScenario +
+                        " --set train.episodes=300 --set eval.episodes=20 --set "
+                        "'expect.\"train.metrics.no_such_metric\".min=0' --quiet --out " +
+                        dir + "/out");
+  INFO(r.output);
+  REQUIRE(r.exit_status == 2);
+  CHECK_THAT(r.output, Catch::Contains("no figure 'train.metrics.no_such_metric'"));
+  const auto summary = nlohmann::json::parse(read_text(dir + "/out/summary.json"));
+  CHECK(summary["status"] == "failed");
+  CHECK_THAT(summary["reason"].get<std::string>(), Catch::Contains("no_such_metric"));
+  CHECK(summary["passed"] == false);
+  CHECK(summary["train"]["episodes"] == 300);
+  CHECK(lines(read_text(dir + "/out/episodes.csv")) == 1 + 300 + 20);
+}
+
+TEST_CASE("run: a completed run's summary says so, its numbers are numbers") {
+  const auto dir = temp_dir("completed_status");
+  const auto r = rlhost("run " + kScenario +
+                        " --set train.episodes=200 --set eval.episodes=10 --quiet --out " + dir);
+  REQUIRE(r.exit_status <= 1);
+  const auto summary = nlohmann::json::parse(read_text(dir + "/summary.json"));
+  CHECK(summary["status"] == "completed");
+  CHECK_FALSE(summary.contains("reason"));
+  for (const char* phase : {"train", "eval"})
+    for (const auto& [key, value] : summary[phase].items()) {
+      INFO(phase << "." << key);
+      CHECK((value.is_number() || value.is_object() || value.is_null()));
+    }
+  // The header names every column, agent metrics as agent.<name>.
+  const std::string csv = read_text(dir + "/episodes.csv");
+  CHECK(csv.rfind("phase,episode,total_steps,wall_seconds,return,steps,ended,success,trap_visits,"
+                  "boundary_hits,agent.epsilon,",
+                  0) == 0);
+  CHECK(lines(csv) == 1 + 200 + 10);
+}

@@ -4,6 +4,7 @@
 #include <rl/host/registry.hpp>
 #include <rl/host/runner.hpp>
 #include <rl/host/scenario.hpp>
+#include <rl/host/value_grid.hpp>
 #include <string>
 #include <vector>
 
@@ -117,4 +118,38 @@ TEST_CASE("the integer calls and the double-valued calls give the same runs, bit
     CHECK(a.policy == b.policy);
     CHECK(a.agent_metrics == b.agent_metrics);
   }
+}
+
+TEST_CASE("values.txt: the values and greedy actions drawn as the environment's grid") {
+  // Value iteration on the lecture's world: the exact V* at gamma = 0.9,
+  // arrows from the model (0 up, 1 right, 2 down, 3 left, 4 stay), the
+  // terminal target without a value.
+  const RunResult vi = run("tabular/lecture3x3-value-iteration.toml", {});
+  REQUIRE(vi.grid.has_value());
+  CHECK(vi.grid->arrows == std::vector<std::string>{"↑", "→", "↓", "←", "·"});
+  CHECK(draw_values(vi) ==
+        "v(s) and greedy actions of agent 'value_iteration' on env 'gridworld' (9 states)\n"
+        "3 x 3 grid as the environment draws it; arrows: 0 ↑, 1 →, 2 ↓, 3 ←, 4 · (from each "
+        "action's mean move in the environment's tabular model); cells where every action ends "
+        "the episode show only their character\n"
+        "S 0.729 →  . 0.810 →  . 0.900 ↓\n"
+        ". 0.656 ↑  X 0.900 →  . 1.000 ↓\n"
+        "X 0.900 →  . 1.000 →  G\n");
+
+  // Cliff walking: a trap sends the agent back to the start (a jump, not a
+  // move), the cliff cells are never occupied. Q-learning's greedy path goes
+  // up from S, right along the cliff, down into G (eval return -13).
+  const RunResult q = run("tabular/cliffwalking-q-learning.toml", {});
+  REQUIRE(q.grid.has_value());
+  CHECK(q.grid->rows == 4);
+  CHECK(q.grid->cols == 12);
+  CHECK(q.grid->arrows == std::vector<std::string>{"↑", "→", "↓", "←"});
+  const auto arrow = [&](int row, int col) {
+    return q.grid->arrows[static_cast<size_t>((*q.policy)[static_cast<size_t>(row * 12 + col)])];
+  };
+  CHECK(arrow(3, 0) == "↑");
+  for (int col = 0; col < 11; ++col) CHECK(arrow(2, col) == "→");
+  CHECK(arrow(2, 11) == "↓");
+  for (int col = 1; col < 12; ++col) CHECK(q.grid->ended[static_cast<size_t>(3 * 12 + col)]);
+  CHECK_FALSE(q.grid->ended[3 * 12]);
 }

@@ -10,7 +10,8 @@
 // far (this episode's included), `wall_seconds` the time since the run
 // started, `ended` one of terminated, truncated, limit (the scenario's
 // max_steps_per_episode) or budget (cut by train.steps). Numbers are written
-// as the shortest text that reads back as the same double.
+// as the shortest text that reads back as the same double, wall_seconds to
+// the microsecond.
 #pragma once
 
 #include <chrono>
