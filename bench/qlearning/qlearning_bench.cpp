@@ -14,10 +14,13 @@
 //                         agent's training metrics read at every episode's
 //                         end (RunOptions::stream_episodes, as rlhost run);
 //   cli                 — `rlhost run SCENARIO --quiet --out DIR` itself, as a
-//                         process: its training time from DIR/summary.json.
+//                         process: its CPU time less that of the same command
+//                         with no training episodes.
 // Reported: environment steps per second of training; the target ratios are
 // plugins / monolithic and cli / monolithic.
 #include <benchmark/benchmark.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
 
 #include <algorithm>
 #include <chrono>
@@ -55,22 +58,49 @@ void BM_QLearningPlugins(benchmark::State& state, int how) {
   }
 }
 
-// `rlhost run` as a process; its training time as summary.json gives it.
+// CPU seconds (user + system) of the children waited for so far.
+double children_cpu_seconds() {
+  rusage u{};
+  getrusage(RUSAGE_CHILDREN, &u);
+  const auto seconds = [](const timeval& t) {
+    return static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_usec);
+  };
+  return seconds(u.ru_utime) + seconds(u.ru_stime);
+}
+
+// CPU seconds of `command` run as a child process.
+double cpu_of(const std::string& command) {
+  const double before = children_cpu_seconds();
+  const int status = std::system(command.c_str());
+  // 0, or 1 for the empty run (its expectation of 20,000 episodes fails).
+  if (status == -1 || !WIFEXITED(status) || WEXITSTATUS(status) > 1) return -1;
+  return children_cpu_seconds() - before;
+}
+
+// `rlhost run` as a process. Manual time: its training's CPU time, i.e. the
+// process's CPU time less that of the same command with train.episodes = 0
+// (start-up, loading, writing); counters: the wall time summary.json gives
+// (train.wall_seconds) and the start-up CPU time.
 void BM_QLearningCli(benchmark::State& state, int) {
   const std::string command = std::string(RL_HOST_EXE) + " run " + kScenario + " --quiet --out " +
                               kOut + "-cli > /dev/null";
+  const std::string empty = std::string(RL_HOST_EXE) + " run " + kScenario +
+                            " --set train.episodes=0 --quiet --out " + kOut + "-cli0 > /dev/null";
   for (auto _ : state) {
-    if (std::system(command.c_str()) != 0) {
+    const double whole = cpu_of(command), start_up = cpu_of(empty);
+    if (whole < 0 || start_up < 0) {
       state.SkipWithError("rlhost run failed");
       return;
     }
     std::ifstream in(kOut + "-cli/summary.json");
     const auto summary = nlohmann::json::parse(in);
-    const double seconds = summary["train"]["wall_seconds"].get<double>();
+    const double wall = summary["train"]["wall_seconds"].get<double>();
     const double steps = summary["train"]["steps"].get<double>();
-    state.SetIterationTime(seconds);
+    state.SetIterationTime(whole - start_up);
     state.counters["steps"] = steps;
-    state.counters["steps_per_second"] = steps / seconds;
+    state.counters["steps_per_cpu_second"] = steps / (whole - start_up);
+    state.counters["train_wall_ms"] = 1e3 * wall;
+    state.counters["start_up_cpu_ms"] = 1e3 * start_up;
   }
 }
 

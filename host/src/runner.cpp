@@ -323,6 +323,7 @@ void Run::finish_episode(EpisodeRecord rec, int64_t total_steps) {
   const auto m = episode_metrics(env_.get(), env_name_);
   if (m.size() != out_.metric_names.size())
     throw PluginError(env_name_ + ": episode_metrics changed its number of metrics");
+  rec.metrics.reserve(m.size());
   for (const auto& x : m) rec.metrics.push_back(x.value);
   current_agent_metrics(rec.agent_metrics);
   const auto now = Clock::now();
@@ -344,6 +345,10 @@ bool Run::train() {
   RecentReturns recent;
   for (const auto& e : out_.episodes) recent.add(e.episode_return);
   open_log();
+  // Room for the episodes when their number is known (within reason).
+  if (!by_steps)
+    out_.episodes.reserve(static_cast<size_t>(
+        std::min<int64_t>(s_.train_episodes + std::max<int64_t>(s_.eval_episodes, 0), 1 << 20)));
   const auto start = Clock::now();
   while (training_left()) {
     EpisodeRecord rec =
