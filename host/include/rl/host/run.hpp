@@ -10,10 +10,12 @@
 
 #include <rl/plugin.h>
 
+#include <chrono>
 #include <cstdint>
 #include <memory>
 #include <optional>
 #include <rl/host/agent_source.hpp>
+#include <rl/host/episode_log.hpp>
 #include <rl/host/episodes.hpp>
 #include <rl/host/handles.hpp>
 #include <rl/host/host_services.hpp>
@@ -58,6 +60,9 @@ class Run {
   void evaluate();
 
   RunResult result() &&;
+  // What the run has so far, with status ("interrupted", "failed") and the
+  // reason: for a run that stopped early.
+  RunResult stopped(std::string status, std::string reason) &&;
 
   // The agent's training metric names as known before training (none when
   // it has no metrics extension), or nullopt when it does not declare them.
@@ -70,7 +75,9 @@ class Run {
 
  private:
   class Checkpointer;
-  void finish_episode(EpisodeRecord rec);
+  void finish_episode(EpisodeRecord rec, int64_t total_steps);
+  void open_log();
+  void current_agent_metrics(std::vector<double>& out);
 
   const Scenario& s_;
   const RunOptions& options_;
@@ -89,6 +96,12 @@ class Run {
   double wall_before_ = 0.0;         // training time before a resume
   std::optional<std::vector<std::string>> agent_metric_names_;
   size_t unchecked_expectations_ = 0;
+  std::chrono::steady_clock::time_point start_;
+  const rl_agent_metrics_t* agent_metrics_ = nullptr;
+  std::vector<rl_metric_t> agent_metric_buffer_;
+  std::unique_ptr<EpisodeLog> log_;  // options.stream_episodes
+  bool trained_ = false;             // train() finished
+  bool metric_columns_fixed_ = false;  // out_.agent_metric_names read
 };
 
 }  // namespace rl::host
