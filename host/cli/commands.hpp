@@ -17,5 +17,6 @@ int cmd_list(Args& args, const Globals& globals);
 int cmd_describe(Args& args, const Globals& globals);
 int cmd_check(Args& args, const Globals& globals);
 int cmd_grade(Args& args, const Globals& globals);
+int cmd_eval(Args& args, const Globals& globals);
 
 }  // namespace rl::cli

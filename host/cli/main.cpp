@@ -30,6 +30,11 @@ Commands:
       --check-only loads both plugins, checks every parameter, creates both
       instances and checks the [expect] figure names, then exits 0 without
       training or writing anything.
+  eval RUN_DIR [--episodes N] [--seed S] [--render[=N]] [--set KEY=VALUE]...
+               [--out DIR]
+      Evaluate a run's saved agent (RUN_DIR/agent.state, or agent-best.state
+      with [eval] keep = "best") on the run's scenario without training;
+      the environment's parameters may change, the agent not (eval --help).
   list              Every plugin on the plugin path: id, kind, version, file.
   describe ID       A plugin's parameters (type, default, bounds, doc) and spaces.
   check FILE.so     Conformance checks of every plugin in a library.
@@ -76,7 +81,9 @@ int main(int argc, char** argv) {
     if (command == "describe") return cli::cmd_describe(args, globals);
     if (command == "check") return cli::cmd_check(args, globals);
     if (command == "grade") return cli::cmd_grade(args, globals);
-    throw host::UsageError("unknown command '" + command + "' (run, list, describe, check, grade)");
+    if (command == "eval") return cli::cmd_eval(args, globals);
+    throw host::UsageError("unknown command '" + command +
+                           "' (run, eval, list, describe, check, grade)");
   } catch (const host::UsageError& e) {
     std::fprintf(stderr, "rlhost: error: %s\n", e.what());
     return host::kExitUsage;

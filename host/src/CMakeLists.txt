@@ -8,15 +8,19 @@ find_package(nlohmann_json 3 REQUIRED)
 add_library(rl_host STATIC
   checkpoint.cpp
   episodes.cpp
+  eval_summary.cpp
   handles.cpp
   host_services.cpp
   multi_seed.cpp
   params.cpp
+  periodic_eval.cpp
   plugin_library.cpp
   progress.cpp
   registry.cpp
   results.cpp
+  run_files.cpp
   runner.cpp
+  saved_agent.cpp
   scenario.cpp
   spaces.cpp
   status.cpp

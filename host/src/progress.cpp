@@ -35,10 +35,12 @@ void Progress::draw(int64_t episodes, int64_t steps, double recent) {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   std::string bar(static_cast<size_t>(filled), '#');
   bar.resize(width, ' ');
+  char eval[48] = "";
+  if (has_eval_) std::snprintf(eval, sizeof eval, "  eval %.4g", eval_);
   std::fprintf(stderr,
-               "\r%-5s [%s] %3.0f%%  %lld episodes  %.0f steps/s  recent return %.3f \x1b[K",
+               "\r%-5s [%s] %3.0f%%  %lld episodes  %.0f steps/s  recent return %.3f%s \x1b[K",
                phase_.c_str(), bar.c_str(), 100.0 * std::min(done, 1.0),
-               static_cast<long long>(episodes), seconds > 0 ? steps / seconds : 0.0, recent);
+               static_cast<long long>(episodes), seconds > 0 ? steps / seconds : 0.0, recent, eval);
   std::fflush(stderr);
   drawn_ = true;
 }

@@ -15,6 +15,11 @@ class Progress {
   // Called after each episode; redraws at most every 100 ms.
   void update(int64_t episodes, int64_t steps, double recent_mean_return);
   void finish();
+  // The mean return of the latest periodic evaluation, shown from now on.
+  void set_eval(double mean_return) {
+    eval_ = mean_return;
+    has_eval_ = true;
+  }
 
  private:
   void draw(int64_t episodes, int64_t steps, double recent);
@@ -26,6 +31,8 @@ class Progress {
   bool drawn_ = false;
   int64_t episodes_ = 0, steps_ = 0;
   double recent_ = 0.0;
+  double eval_ = 0.0;
+  bool has_eval_ = false;
 };
 
 }  // namespace rl::host

@@ -11,6 +11,8 @@
 #include <rl/host/version.hpp>
 #include <sstream>
 
+#include "eval_summary.hpp"
+
 namespace fs = std::filesystem;
 
 namespace rl::host {
@@ -114,6 +116,7 @@ std::string summary_json(const Scenario& s, const RunResult& r,
     x["passed"] = e.passed;
     expect.push_back(x);
   }
+  add_eval_summary(j, r);
   j["expect"] = expect;
   j["passed"] = passed;
   j["host_version"] = kVersion;

@@ -10,6 +10,7 @@
 #include <rl/host/status.hpp>
 #include <rl/sdk/streams.hpp>
 
+#include "periodic_eval.hpp"
 #include "progress.hpp"
 #include "suggest.hpp"
 
@@ -264,6 +265,14 @@ Run::Run(const Scenario& s, Registry& registry, const RunOptions& options)
   if (options.checkpoint_every > 0 && find_extension<rl_agent_state_t>(*agent_) == nullptr)
     throw UsageError("--checkpoint-every: " + agent_name_ + " has no state extension (" +
                      RL_EXT_AGENT_STATE + "), so its runs cannot be checkpointed");
+  if (s.eval_every_steps > 0 || s.eval_every_episodes > 0) {
+    if (options.checkpoint_every > 0)
+      throw UsageError(s.file +
+                       ": [eval] every_steps / every_episodes and --checkpoint-every cannot be "
+                       "combined yet (a resumed run would lose its periodic evaluations)");
+    periodic_ = std::make_unique<PeriodicEval>(s, out_.metric_names, options.checkpoint_dir,
+                                               agent_.get(), agent_name_);
+  }
 }
 
 Run::~Run() = default;
@@ -307,6 +316,9 @@ bool Run::train() {
     recent.add(rec.episode_return);
     finish_episode(std::move(rec));
     progress.update(episode_, steps_, recent.mean());
+    if (periodic_ && periodic_->due(episode_, steps_))
+      progress.set_eval(
+          periodic_->evaluate(*episodes_, env_.get(), env_name_, episode_, steps_).mean_return);
     if (checkpoints.due(steps_)) {
       checkpoints.write(*this, wall_before_ + seconds_since(start));
       if (checkpoints.halt() && training_left()) {
@@ -315,8 +327,13 @@ bool Run::train() {
       }
     }
   }
+  if (periodic_) {
+    periodic_->finish(*episodes_, env_.get(), env_name_, episode_, steps_);
+    progress.set_eval(periodic_->rows().back().mean_return);
+  }
   progress.finish();
   if (checkpoints.final_due(steps_)) checkpoints.write(*this, wall_before_ + seconds_since(start));
+  keep_agent_files();
   out_.train =
       summarise(out_.episodes, true, out_.metric_names.size(), wall_before_ + seconds_since(start));
   out_.train_last_mean_return = last_mean_return(out_.episodes, out_.train.episodes);
@@ -325,6 +342,7 @@ bool Run::train() {
 }
 
 void Run::evaluate() {
+  if (periodic_) choose_kept_agent();
   Progress progress(options_.progress, "eval", s_.eval_episodes, false);
   const auto start = Clock::now();
   int64_t steps = 0;

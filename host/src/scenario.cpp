@@ -145,11 +145,43 @@ void read_train(const toml::table& t, Scenario& s, const std::string& f) {
   if (const toml::node* n = t.get("seeds")) s.seeds = read_seeds(*n, f);
 }
 
+// [eval] every_steps | every_episodes (at least 1, not both, and only with
+// eval.episodes >= 1) and keep = "last" | "best" (best needs one of them).
+void read_periodic_eval(const toml::table& t, Scenario& s, const std::string& f) {
+  s.eval_every_steps = get_int(t, "every_steps", "eval", f, 0, 1);
+  s.eval_every_episodes = get_int(t, "every_episodes", "eval", f, 0, 1);
+  const toml::node* steps = t.get("every_steps");
+  const toml::node* episodes = t.get("every_episodes");
+  if (steps != nullptr && episodes != nullptr)
+    throw UsageError(location(*episodes, f) +
+                     ": give either eval.every_steps or eval.every_episodes, not both");
+  const toml::node* every = steps != nullptr ? steps : episodes;
+  if (every != nullptr && s.eval_episodes < 1)
+    throw UsageError(location(*every, f) + ": eval." +
+                     (steps != nullptr ? "every_steps" : "every_episodes") +
+                     " needs eval.episodes >= 1 (the episodes of each evaluation)");
+  const toml::node* keep = t.get("keep");
+  if (keep == nullptr) return;
+  const std::string k = get_string(t, "keep", "eval", f, false);
+  if (k != "last" && k != "best")
+    throw UsageError(location(*keep, f) + ": eval.keep = \"" + k +
+                     "\" is not allowed; use \"last\" (the final evaluation uses the agent as "
+                     "training left it) or \"best\" (the agent state that scored best in the "
+                     "periodic evaluations)");
+  if (k == "best" && every == nullptr)
+    throw UsageError(location(*keep, f) +
+                     ": eval.keep = \"best\" needs eval.every_steps or eval.every_episodes (the "
+                     "periodic evaluations it chooses from)");
+  s.eval_keep_best = k == "best";
+}
+
 // After read_train: eval.max_steps_per_episode defaults to train's.
 void read_eval(const toml::table& t, Scenario& s, const std::string& f) {
-  check_keys(t, "eval", {"episodes", "max_steps_per_episode"}, f);
+  check_keys(t, "eval",
+             {"episodes", "max_steps_per_episode", "every_steps", "every_episodes", "keep"}, f);
   s.eval_episodes = get_int(t, "episodes", "eval", f, 0, 0);
   s.eval_max_steps = get_int(t, "max_steps_per_episode", "eval", f, s.train_max_steps, 1);
+  read_periodic_eval(t, s, f);
 }
 
 void read_run(const toml::table& t, Scenario& s, const std::string& f) {

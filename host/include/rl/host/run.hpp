@@ -25,6 +25,9 @@
 
 namespace rl::host {
 
+class PeriodicEval;
+struct SavedAgent;
+
 class Run {
  public:
   // Resolves both plugins, checks their parameters, creates the environment
@@ -44,21 +47,33 @@ class Run {
   bool resume();
 
   // Trains to the scenario's budget (episodes, or steps), checkpointing as
-  // options.checkpoint_every says. Returns false when it stopped early after
-  // options.halt_after checkpoints (continue with resume()).
+  // options.checkpoint_every says and evaluating as [eval] every_steps /
+  // every_episodes say (evals.csv). Returns false when it stopped early after
+  // options.halt_after checkpoints (continue with resume()). At the end,
+  // writes scenario.toml and, for an agent with a state extension,
+  // agent.state (and agent-best.state with keep = "best") into
+  // options.checkpoint_dir when it is set.
   bool train();
   int64_t train_episodes() const { return episode_; }  // training episodes so far
   int64_t train_steps() const { return steps_; }       // training steps so far
 
   // The evaluation episodes: no exploration, no learning; renders the first
-  // options.render_episodes of them when the environment can.
+  // options.render_episodes of them when the environment can. With [eval]
+  // keep = "best", first restores the best periodic evaluation's state.
   void evaluate();
+
+  // Instead of training (rlhost eval): restores a saved agent from `file`.
+  // Throws UsageError when it was saved by another agent, other agent
+  // parameters or other spaces.
+  void restore_agent(const SavedAgent& saved, const std::string& file);
 
   RunResult result() &&;
 
  private:
   class Checkpointer;
   void finish_episode(EpisodeRecord rec);
+  void keep_agent_files() const;  // run_files.cpp
+  void choose_kept_agent();       // run_files.cpp: [eval] keep
 
   const Scenario& s_;
   const RunOptions& options_;
@@ -73,8 +88,9 @@ class Run {
   rl_space_t obs_space_{}, act_space_{};
   AgentHandle agent_;
   std::optional<EpisodeRunner> episodes_;
-  int64_t episode_ = 0, steps_ = 0;  // training so far
-  double wall_before_ = 0.0;         // training time before a resume
+  int64_t episode_ = 0, steps_ = 0;         // training so far
+  double wall_before_ = 0.0;                // training time before a resume
+  std::unique_ptr<PeriodicEval> periodic_;  // [eval] every_steps / every_episodes
 };
 
 }  // namespace rl::host

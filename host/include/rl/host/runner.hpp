@@ -25,6 +25,30 @@ struct PhaseSummary {
   std::vector<double> metric_means;  // per env metric
 };
 
+// One evaluation during training ([eval] every_steps / every_episodes): a
+// row of evals.csv.
+struct EvalRow {
+  int64_t steps = 0, episodes = 0;  // training steps and episodes before it
+  double mean_return = 0.0, std_return = 0.0, mean_length = 0.0;
+  std::optional<double> success_rate;  // the mean of the env's "success" metric, if it has one
+  std::vector<double> metric_means;    // per env metric
+};
+
+struct PeriodicEvalInfo {
+  int64_t every_steps = 0, every_episodes = 0;  // one of them is > 0
+  std::vector<EvalRow> rows;
+  bool keep_best = false;  // [eval] keep = "best"
+};
+
+// Which agent the final evaluation used: "last" (as training left it),
+// "best" (the best periodic evaluation's state) or, for rlhost eval, the
+// state file it loaded; with the training behind it.
+struct EvaluatedAgent {
+  std::string source;
+  int64_t steps = 0, episodes = 0;
+  std::optional<double> periodic_mean_return;  // its score in the periodic evaluation
+};
+
 struct RunResult {
   std::string env_id, agent_id, env_file, agent_file;
   std::vector<std::pair<std::string, std::string>> env_params, agent_params;  // name, JSON text
@@ -37,6 +61,8 @@ struct RunResult {
   std::optional<std::vector<double>> values;                  // tabular agents
   std::optional<std::vector<int64_t>> policy;
   std::vector<std::pair<std::string, std::string>> renders;  // file name, PNG bytes
+  std::optional<PeriodicEvalInfo> periodic_eval;             // [eval] every_steps / every_episodes
+  std::optional<EvaluatedAgent> evaluated_agent;  // with periodic evaluation, and for rlhost eval
 };
 
 struct RunOptions {
@@ -48,7 +74,9 @@ struct RunOptions {
   std::shared_ptr<AgentSource> agent_source;
   // Checkpoints (rl/host/checkpoint.hpp): with checkpoint_every = N > 0 the
   // run is saved to checkpoint_dir at the first episode boundary after every
-  // N training steps, and at the end of training.
+  // N training steps, and at the end of training. checkpoint_dir is also
+  // the run's folder for what is written as the run goes (evals.csv,
+  // agent.state, scenario.toml; nothing when empty).
   int64_t checkpoint_every = 0;
   std::string checkpoint_dir;
   bool resume = false;     // continue from checkpoint_dir's checkpoint when there is one

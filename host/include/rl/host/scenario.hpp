@@ -40,6 +40,11 @@ struct Scenario {
   std::vector<uint64_t> seeds;  // train.seeds: one run per seed
   int64_t eval_episodes = 0;
   int64_t eval_max_steps = 1000;
+  // [eval] every_steps / every_episodes: greedy evaluations during training
+  // (host/src/periodic_eval.hpp); 0: none. keep = "best": the final
+  // evaluation uses the best of them.
+  int64_t eval_every_steps = 0, eval_every_episodes = 0;
+  bool eval_keep_best = false;
   std::vector<Expectation> expect;
   // [run] isolation = "process": the agent runs in a sandboxed worker
   // (rl/isolation/isolated_source.hpp); "none" (the default) loads it here.
