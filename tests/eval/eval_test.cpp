@@ -83,6 +83,18 @@ Outcome run(const std::string& args, const std::string& out) {
 
 }  // namespace
 
+// FrozenLake 4x4 with tests/eval/plugins/tie_breaker.cpp: its evaluation
+// episodes draw from the agent's generator.
+std::string tie_breaker_scenario() {
+  const std::string dir = temp_dir("eval_tie_breaker_scenario");
+  write_text(dir + "/s.toml",
+             "name = \"ties\"\n[env]\nplugin = \"gridworld\"\n[env.params]\n"
+             "preset = \"frozenlake4x4\"\n[agent]\nplugin = \"" RL_TEST_PLUGIN_DIR
+             "/librl_test_tie_breaker.so\"\n[train]\nepisodes = 400\n"
+             "max_steps_per_episode = 100\nseed = 3\n[eval]\nepisodes = 20\n");
+  return dir + "/s.toml";
+}
+
 TEST_CASE("eval: periodic evaluation leaves training exactly as it was", "[eval]") {
   struct Case {
     const char* name;
@@ -92,6 +104,9 @@ TEST_CASE("eval: periodic evaluation leaves training exactly as it was", "[eval]
   const std::vector<Case> cases = {
       {"q_learning", kQLearning, " --set eval.every_episodes=500", 6},
       {"td3", kTd3, " --set eval.every_steps=400", 4},
+      // Without the state put back after each evaluation, this one's
+      // training episodes would change.
+      {"tie_breaker", tie_breaker_scenario(), " --set eval.every_episodes=50", 8},
   };
   for (const auto& c : cases) {
     SECTION(c.name) {
@@ -150,6 +165,8 @@ TEST_CASE("eval: keep = best evaluates the best periodic state again, exactly", 
             number(evals[best][mean]));
       CHECK(s["eval"]["mean_return"].get<double>() == number(evals[best][mean]));
       CHECK(s["periodic_eval"]["best"]["mean_return"].get<double>() == number(evals[best][mean]));
+      // Here the best state is not the last one (so this checks something).
+      if (std::string(c.name) == "td3") CHECK(best + 1 < evals.size());
       CHECK(fs::exists(dir + "/agent.state"));
       CHECK(fs::exists(dir + "/agent-best.state"));
       // rlhost eval takes the best state too.
