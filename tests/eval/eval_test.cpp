@@ -238,6 +238,31 @@ TEST_CASE("eval: saved agents and refusals", "[eval]") {
     CHECK(o.exit_status == 2);
     CHECK_THAT(o.output, Catch::Contains("no agent.state"));
   }
+  SECTION("several seeds: a state per seed folder, evaluated one at a time") {
+    const std::string dir = temp_dir("eval_seeds");
+    run(kQLearning + " --seeds 2 --set eval.every_episodes=1000", dir);
+    for (const char* seed : {"/seed-1", "/seed-2"}) {
+      CHECK(fs::exists(dir + seed + "/agent.state"));
+      CHECK(csv(dir + seed + "/evals.csv").size() == 4);
+      CHECK_THAT(read_text(dir + seed + "/scenario.toml"),
+                 Catch::Contains(std::string("seed = ") + (seed + 6)));
+    }
+    const Outcome o = rlhost("eval " + dir);
+    CHECK(o.exit_status == 2);
+    CHECK_THAT(o.output, Catch::Contains("several seeds") && Catch::Contains("seed-"));
+    const Outcome one = rlhost("eval " + dir + "/seed-2 --quiet");
+    INFO(one.output);
+    REQUIRE(one.exit_status <= 1);
+    CHECK(summary(dir + "/seed-2/eval")["eval"]["mean_return"] ==
+          summary(dir + "/seed-2")["eval"]["mean_return"]);
+  }
+  SECTION("periodic evaluation and checkpoints are not combined yet") {
+    const std::string dir = temp_dir("eval_ckpt");
+    const Outcome o = rlhost("run " + kQLearning +
+                             " --set eval.every_episodes=500 --checkpoint-every 1000 --out " + dir);
+    CHECK(o.exit_status == 2);
+    CHECK_THAT(o.output, Catch::Contains("--checkpoint-every cannot be combined"));
+  }
   SECTION("not a run folder") {
     const std::string dir = temp_dir("eval_not_a_run");
     const Outcome o = rlhost("eval " + dir);
