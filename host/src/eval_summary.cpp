@@ -21,6 +21,7 @@ void add_eval_summary(nlohmann::ordered_json& j, const RunResult& r) {
     pe["every_episodes"] = p.every_episodes > 0 ? json(p.every_episodes) : json(nullptr);
     pe["evaluations"] = p.rows.size();
     pe["file"] = "evals.csv";
+    pe["wall_seconds"] = number(p.wall_seconds);
     pe["keep"] = p.keep_best ? "best" : "last";
     const EvalRow* best = nullptr;
     for (const auto& row : p.rows)

@@ -60,6 +60,7 @@ bool PeriodicEval::due(int64_t episodes, int64_t steps) const {
 const EvalRow& PeriodicEval::evaluate(EpisodeRunner& runner, const rl_env_t* env,
                                       const std::string& env_name, int64_t episodes,
                                       int64_t steps) {
+  const auto start = std::chrono::steady_clock::now();
   const std::string state = save_agent_state(agent_, agent_name_);
   load_agent_state(agent_, state, agent_name_);
   std::vector<EpisodeRecord> records;
@@ -85,6 +86,7 @@ const EvalRow& PeriodicEval::evaluate(EpisodeRunner& runner, const rl_env_t* env
     best_state_ = state;
   }
   rows_.push_back(std::move(row));
+  seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return rows_.back();
 }
 
@@ -100,6 +102,7 @@ PeriodicEvalInfo PeriodicEval::info() const {
   p.every_episodes = every_episodes_;
   p.rows = rows_;
   p.keep_best = keep_best_;
+  p.wall_seconds = seconds_;
   return p;
 }
 

@@ -19,6 +19,7 @@
 
 #include <rl/plugin.h>
 
+#include <chrono>
 #include <cstdint>
 #include <fstream>
 #include <memory>
@@ -75,6 +76,7 @@ class PeriodicEval {
   std::vector<EvalRow> rows_;
   std::optional<EvalRow> best_;
   std::string best_state_;
+  double seconds_ = 0.0;
 };
 
 // The figures of a run of evaluation episodes, computed exactly as the final

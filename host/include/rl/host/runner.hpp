@@ -37,7 +37,8 @@ struct EvalRow {
 struct PeriodicEvalInfo {
   int64_t every_steps = 0, every_episodes = 0;  // one of them is > 0
   std::vector<EvalRow> rows;
-  bool keep_best = false;  // [eval] keep = "best"
+  bool keep_best = false;     // [eval] keep = "best"
+  double wall_seconds = 0.0;  // spent in them (part of the training's wall time)
 };
 
 // Which agent the final evaluation used: "last" (as training left it),
