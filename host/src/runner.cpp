@@ -333,11 +333,11 @@ bool Run::train() {
   }
   progress.finish();
   if (checkpoints.final_due(steps_)) checkpoints.write(*this, wall_before_ + seconds_since(start));
-  keep_agent_files();
   out_.train =
       summarise(out_.episodes, true, out_.metric_names.size(), wall_before_ + seconds_since(start));
   out_.train_last_mean_return = last_mean_return(out_.episodes, out_.train.episodes);
   read_agent_metrics(agent_.get(), agent_name_, out_);
+  keep_agent_files();
   return true;
 }
 
