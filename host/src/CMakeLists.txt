@@ -9,17 +9,21 @@ add_library(rl_host STATIC
   checkpoint.cpp
   episode_log.cpp
   episodes.cpp
+  eval_summary.cpp
   handles.cpp
   host_services.cpp
   metric_names.cpp
   interrupt.cpp
   multi_seed.cpp
   params.cpp
+  periodic_eval.cpp
   plugin_library.cpp
   progress.cpp
   registry.cpp
   results.cpp
+  run_files.cpp
   runner.cpp
+  saved_agent.cpp
   scenario.cpp
   scenario_checks.cpp
   spaces.cpp

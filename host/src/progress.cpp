@@ -66,13 +66,15 @@ void Progress::draw(int64_t episodes, int64_t steps, double recent) {
       done > 0 ? clock_text(seconds * std::max(0.0, 1.0 - done) / done) : std::string("?");
   std::string bar(static_cast<size_t>(filled), '#');
   bar.resize(width, ' ');
+  char eval[48] = "";
+  if (has_eval_) std::snprintf(eval, sizeof eval, "  eval %.4g", eval_);
   const std::string also = by_steps_ ? std::to_string(episodes) + " episodes, " : std::string();
   std::fprintf(
-      stderr, "\r%-5s [%s] %3.0f%% %lld/%lld %s [%s<%s, %s steps/s] %srecent return %.4g \x1b[K",
+      stderr, "\r%-5s [%s] %3.0f%% %lld/%lld %s [%s<%s, %s steps/s] %srecent return %.4g%s \x1b[K",
       phase_.c_str(), bar.c_str(), 100.0 * std::min(done, 1.0), static_cast<long long>(done_units),
       static_cast<long long>(total_), by_steps_ ? "steps" : "episodes", clock_text(seconds).c_str(),
       left.c_str(), rate_text(seconds > 0 ? static_cast<double>(steps) / seconds : 0.0).c_str(),
-      also.c_str(), recent);
+      also.c_str(), recent, eval);
   std::fflush(stderr);
   drawn_ = true;
 }

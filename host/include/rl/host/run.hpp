@@ -28,6 +28,9 @@
 
 namespace rl::host {
 
+class PeriodicEval;
+struct SavedAgent;
+
 class Run {
  public:
   // Resolves both plugins, checks their parameters, creates the environment
@@ -49,15 +52,25 @@ class Run {
   bool resume();
 
   // Trains to the scenario's budget (episodes, or steps), checkpointing as
-  // options.checkpoint_every says. Returns false when it stopped early after
-  // options.halt_after checkpoints (continue with resume()).
+  // options.checkpoint_every says and evaluating as [eval] every_steps /
+  // every_episodes say (evals.csv). Returns false when it stopped early after
+  // options.halt_after checkpoints (continue with resume()). At the end,
+  // writes scenario.toml and, for an agent with a state extension,
+  // agent.state (and agent-best.state with keep = "best") into
+  // options.checkpoint_dir when it is set.
   bool train();
   int64_t train_episodes() const { return episode_; }  // training episodes so far
   int64_t train_steps() const { return steps_; }       // training steps so far
 
   // The evaluation episodes: no exploration, no learning; renders the first
-  // options.render_episodes of them when the environment can.
+  // options.render_episodes of them when the environment can. With [eval]
+  // keep = "best", first restores the best periodic evaluation's state.
   void evaluate();
+
+  // Instead of training (rlhost eval): restores a saved agent from `file`.
+  // Throws UsageError when it was saved by another agent, other agent
+  // parameters or other spaces.
+  void restore_agent(const SavedAgent& saved, const std::string& file);
 
   RunResult result() &&;
   // What the run has so far, with status ("interrupted", "failed") and the
@@ -78,6 +91,8 @@ class Run {
   void finish_episode(EpisodeRecord rec, int64_t total_steps);
   void open_log();
   void current_agent_metrics(std::vector<double>& out);
+  void keep_agent_files() const;  // run_files.cpp
+  void choose_kept_agent();       // run_files.cpp: [eval] keep
 
   const Scenario& s_;
   const RunOptions& options_;
@@ -102,6 +117,7 @@ class Run {
   std::unique_ptr<EpisodeLog> log_;  // options.stream_episodes
   bool trained_ = false;             // train() finished
   bool metric_columns_fixed_ = false;  // out_.agent_metric_names read
+  std::unique_ptr<PeriodicEval> periodic_;  // [eval] every_steps / every_episodes
 };
 
 }  // namespace rl::host
