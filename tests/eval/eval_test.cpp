@@ -306,6 +306,13 @@ TEST_CASE("eval: bad [eval] keys are scenario errors naming file:line", "[eval]"
       CHECK_THAT(o.output, Catch::Contains(c.message));
     }
   }
+  SECTION("good keys: --check-only checks them and writes nothing") {
+    write_text(dir + "/s.toml", head + "every_episodes = 5\nkeep = \"best\"\n");
+    const Outcome o = rlhost("run " + dir + "/s.toml --check-only --out " + dir + "/run");
+    INFO(o.output);
+    CHECK(o.exit_status == 0);
+    CHECK_FALSE(fs::exists(dir + "/run"));
+  }
   SECTION("no evaluation episodes") {
     write_text(dir + "/s.toml", head.substr(0, head.size() - 13) + "every_steps = 10\n");
     const Outcome o = rlhost("run " + dir + "/s.toml --check-only");
