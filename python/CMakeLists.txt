@@ -7,6 +7,12 @@ option(RL_BUILD_PYTHON "Build the Python package rlhost" ON)
 if(NOT RL_BUILD_PYTHON)
   return()
 endif()
+# RL_ONLY (see the root CMakeLists.txt) leaves it out unless it matches "python":
+# its tests need every env plugin.
+if(RL_ONLY AND NOT "python" MATCHES "${RL_ONLY}")
+  message(STATUS "python: skipped (RL_ONLY does not match 'python')")
+  return()
+endif()
 
 # Debian's interpreter, not one that happens to come first on PATH.
 if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)

@@ -76,7 +76,8 @@ py::dict run_scenario(const std::string& path,
   host::RunOptions options;
   std::vector<host::SeedRun> runs;
   {
-    py::gil_scoped_release release;
+    // The GIL stays held: the registry is shared with make() and not
+    // thread-safe.
     runs = host::run_each_seed(scenario, registry(), options, [&](const host::SeedRun& r) {
       if (out.empty()) return;
       host::Scenario one = scenario;
