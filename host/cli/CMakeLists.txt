@@ -6,6 +6,9 @@ add_executable(rlhost
   cmd_list.cpp
   cmd_describe.cpp
   cmd_check.cpp
-  cmd_grade.cpp)
+  cmd_grade.cpp
+  cmd_sweep.cpp
+  cmd_aggregate.cpp
+  seeds_report.cpp)
 target_link_libraries(rlhost PRIVATE rl_host rl_host_internal rl_conformance rl_isolation rl_grade)
 install(TARGETS rlhost RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -40,4 +40,10 @@ uint64_t parse_count(const std::string& option, const std::string& value) {
   return x;
 }
 
+unsigned parse_jobs(const std::string& value) {
+  const uint64_t n = parse_count("--jobs", value);
+  if (n == 0 || n > 256) throw host::UsageError("--jobs needs a number in [1, 256], got " + value);
+  return static_cast<unsigned>(n);
+}
+
 }  // namespace rl::cli

@@ -26,4 +26,7 @@ class Args {
 // Parses a non-negative integer option value, naming the option on error.
 uint64_t parse_count(const std::string& option, const std::string& value);
 
+// --jobs N: an integer in [1, 256].
+unsigned parse_jobs(const std::string& value);
+
 }  // namespace rl::cli

@@ -8,21 +8,23 @@
 #include <rl/host/multi_seed.hpp>
 #include <rl/host/results.hpp>
 #include <rl/host/run.hpp>
+#include <rl/host/run_folder.hpp>
 #include <rl/host/runner.hpp>
 #include <rl/host/scenario.hpp>
 #include <rl/isolation/isolated_source.hpp>
 
 #include "commands.hpp"
+#include "seeds_report.hpp"
 
 namespace rl::cli {
 
 namespace {
 
 const char* const kRunHelp =
-    R"(usage: rlhost run SCENARIO.toml [--out DIR] [--seed N | --seeds N] [--set KEY=VALUE]...
+    R"(usage: rlhost run SCENARIO.toml [--out DIR] [--seed N | --seeds N [--jobs N]] [--set KEY=VALUE]...
                   [--agent FILE.so] [--isolate] [--render[=N]] [--quiet]
                   [--checkpoint-every N] [--halt-after K] [--check-only]
-       rlhost run --resume DIR [--halt-after K] [--quiet]
+       rlhost run --resume DIR [--halt-after K] [--jobs N] [--quiet]
 
 Trains and evaluates as the scenario says, writes DIR (default
 runs/<scenario-name>-<seed>/) and checks the scenario's [expect] table.
@@ -42,8 +44,12 @@ always isolates. A run continued with --resume is isolated as it was started.
 
   --out DIR           where the results go
   --seed N            the run seed (train.seed)
-  --seeds N           seeds 1..N, each into DIR/seed-<s>/, with mean ± std
-  --set KEY=VALUE     override a scenario key by its dotted path
+  --seeds N           seeds 1..N, each into DIR/seed-<s>/, and DIR/summary.json:
+                      mean ± std, 95% bootstrap interval and IQM across seeds
+  --jobs N            run N seeds at a time, each in its own process (same
+                      results as one at a time; default 1)
+  --set KEY=VALUE     override a scenario key by its dotted path; KEY=none
+                      removes it (--set train.episodes=none --set train.steps=N)
   --agent FILE.so     replace the scenario's agent
   --isolate           run the agent in a sandboxed worker (see above)
   --render[=N]        PNGs of the first N evaluation episodes
@@ -64,6 +70,7 @@ int run_one(const host::Scenario& scenario, host::Registry& registry, host::RunO
   const auto expectations = host::check_expectations(scenario, result);
   bool passed = true;
   for (const auto& e : expectations) passed = passed && e.passed;
+  host::write_scenario_copy(out_dir, scenario, options.agent_override);
   host::write_results(out_dir, scenario, result, expectations, passed);
 
   if (!quiet) {
@@ -123,42 +130,33 @@ int check_only(const host::Scenario& scenario, host::Registry& registry,
   return host::kExitPassed;
 }
 
-// One run per seed into DIR/seed-<s>/, then DIR/summary.json across seeds.
-int run_seeds(const host::Scenario& scenario, host::Registry& registry, host::RunOptions options,
-              const std::string& out_dir, bool quiet) {
-  options.checkpoint_dir = out_dir;
-  const auto runs = host::run_each_seed(scenario, registry, options, [&](const host::SeedRun& run) {
-    host::Scenario one = scenario;
-    one.seed = run.seed;
-    host::write_results(out_dir + "/seed-" + std::to_string(run.seed), one, run.result,
-                        run.expectations, run.passed);
-    if (!quiet)
-      std::printf("seed %-6llu eval return %.4f ± %.4f  (%s)\n",
-                  static_cast<unsigned long long>(run.seed), run.result.eval.mean_return,
-                  run.result.eval.std_return, run.passed ? "pass" : "FAIL");
-  });
-  const auto checks = host::check_across_seeds(scenario, runs);
-  bool passed = true;
-  for (const auto& c : checks) passed = passed && c.passed;
-  host::write_seed_summary(out_dir, scenario, runs, checks, passed);
-  if (!quiet) {
-    std::vector<double> returns;
-    for (const auto& r : runs) returns.push_back(r.result.eval.mean_return);
-    const auto m = host::mean_std(returns);
-    std::printf("eval.mean_return across %zu seeds: %.4g ± %.2g\n", runs.size(), m.mean, m.std);
-    for (const auto& c : checks) {
-      if (c.expectation.per_seed)
-        std::printf("expect    %-28s %lld of %zu seeds pass (need %lld)  %s\n",
-                    c.expectation.figure.c_str(), static_cast<long long>(c.seeds_passed),
-                    runs.size(), static_cast<long long>(c.seeds_needed),
-                    c.passed ? "pass" : "FAIL");
-      else
-        std::printf("expect    %-28s mean %-12s %s\n", c.expectation.figure.c_str(),
-                    host::format_number(c.mean).c_str(), c.passed ? "pass" : "FAIL");
-    }
-    std::printf("result    %s -> %s\n", passed ? "PASSED" : "FAILED", out_dir.c_str());
+// One run per seed into DIR/seed-<s>/ (`jobs` at a time, each in its own
+// process when more than one), then DIR/summary.json across seeds, read
+// back from the seed folders.
+int run_seeds(const host::Scenario& scenario, host::Registry& registry,
+              const host::RunOptions& options, const std::string& out_dir, unsigned jobs,
+              bool quiet) {
+  std::vector<host::FolderRun> tasks;
+  for (uint64_t seed : scenario.seeds) {
+    host::FolderRun t{scenario, out_dir + "/seed-" + std::to_string(seed)};
+    t.scenario.seed = seed;
+    tasks.push_back(std::move(t));
   }
-  return passed ? host::kExitPassed : host::kExitExpectationFailed;
+  host::run_into_folders(tasks, registry, options, jobs, [&](size_t i) {
+    if (quiet) return;
+    const host::RunFolder f = host::read_run_folder(tasks[i].dir);
+    std::printf("seed %-6llu eval return %.4f ± %.4f  (%s)\n",
+                static_cast<unsigned long long>(f.seed),
+                host::figure_value(f, "eval.mean_return").value_or(0.0),
+                host::figure_value(f, "eval.std_return").value_or(0.0), f.passed ? "pass" : "FAIL");
+    std::fflush(stdout);
+  });
+  std::vector<host::RunFolder> folders;
+  for (const auto& t : tasks) folders.push_back(host::read_run_folder(t.dir));
+  const host::SeedsSummary summary = host::summarise_seeds(scenario, folders);
+  host::write_seeds_summary(out_dir, scenario, folders, summary);
+  if (!quiet) print_seeds_summary(summary, out_dir);
+  return summary.passed ? host::kExitPassed : host::kExitExpectationFailed;
 }
 
 // The scenario and options of a checkpointed run in DIR (--resume DIR).
@@ -203,6 +201,7 @@ int cmd_run(Args& args, const Globals& globals) {
   std::vector<host::Override> overrides;
   host::RunOptions options;
   bool quiet = false, fresh_options = false, isolate = false, check = false;
+  unsigned jobs = 1;
   while (!args.done()) {
     if (auto v = args.option("--out")) {
       out_dir = *v;
@@ -215,6 +214,8 @@ int cmd_run(Args& args, const Globals& globals) {
       std::string list = "[";
       for (uint64_t i = 1; i <= n; ++i) list += (i > 1 ? ", " : "") + std::to_string(i);
       overrides.push_back({"train.seeds", list + "]"});
+    } else if (auto v = args.option("--jobs")) {
+      jobs = parse_jobs(*v);
     } else if (auto v = args.option("--set")) {
       overrides.push_back(host::parse_override(*v));
     } else if (auto v = args.option("--agent")) {
@@ -241,10 +242,10 @@ int cmd_run(Args& args, const Globals& globals) {
     } else if (args.flag("--quiet") || args.flag("-q")) {
       quiet = true;
     } else if (args.peek().rfind("-", 0) == 0) {
-      throw host::UsageError(
-          "run: unknown option '" + args.peek() +
-          "' (--out, --seed, --seeds, --set, --agent, --isolate, --render, --checkpoint-every, "
-          "--resume, --halt-after, --check-only, --quiet)");
+      throw host::UsageError("run: unknown option '" + args.peek() +
+                             "' (--out, --seed, --seeds, --jobs, --set, --agent, --isolate, "
+                             "--render, --checkpoint-every, "
+                             "--resume, --halt-after, --check-only, --quiet)");
     } else if (scenario_path.empty()) {
       scenario_path = args.next();
     } else {
@@ -256,7 +257,7 @@ int cmd_run(Args& args, const Globals& globals) {
         options.render_episodes != 0 || options.checkpoint_every != 0 || check)
       throw host::UsageError(
           "--resume DIR continues the run in DIR as it was started (see "
-          "DIR/run.json); give only --halt-after and --quiet beside it");
+          "DIR/run.json); give only --halt-after, --jobs and --quiet beside it");
     resume_invocation(resume_dir, scenario_path, overrides, options, isolate);
     out_dir = resume_dir;
   }
@@ -276,7 +277,8 @@ int cmd_run(Args& args, const Globals& globals) {
   if (options.checkpoint_every > 0 && !options.resume)
     record_invocation(out_dir, scenario_path, overrides, options, isolate);
   try {
-    if (!scenario.seeds.empty()) return run_seeds(scenario, registry, options, out_dir, quiet);
+    if (!scenario.seeds.empty())
+      return run_seeds(scenario, registry, options, out_dir, jobs, quiet);
     return run_one(scenario, registry, options, out_dir, quiet);
   } catch (const host::Halted& h) {
     std::fprintf(stderr, "rlhost: %s; continue with: rlhost run --resume %s\n", h.what(),

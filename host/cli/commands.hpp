@@ -17,5 +17,7 @@ int cmd_list(Args& args, const Globals& globals);
 int cmd_describe(Args& args, const Globals& globals);
 int cmd_check(Args& args, const Globals& globals);
 int cmd_grade(Args& args, const Globals& globals);
+int cmd_sweep(Args& args, const Globals& globals);
+int cmd_aggregate(Args& args, const Globals& globals);
 
 }  // namespace rl::cli

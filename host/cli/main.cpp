@@ -14,14 +14,15 @@ namespace {
 const char* const kUsage = R"(usage: rlhost [--plugin-path DIR]... COMMAND ...
 
 Commands:
-  run SCENARIO.toml [--out DIR] [--seed N | --seeds N] [--set KEY=VALUE]...
+  run SCENARIO.toml [--out DIR] [--seed N | --seeds N [--jobs N]] [--set KEY=VALUE]...
                     [--agent FILE.so] [--render[=N]] [--quiet]
                     [--checkpoint-every N] [--halt-after K] [--check-only]
   run --resume DIR [--halt-after K] [--quiet]
       Train and evaluate as the scenario says, write DIR (default
       runs/<scenario-name>-<seed>/) and check the scenario's [expect] table.
       --seeds N (or train.seeds = [...]) runs seeds 1..N, each into
-      DIR/seed-<s>/, and writes DIR/summary.json with mean ± std across seeds.
+      DIR/seed-<s>/, and writes DIR/summary.json with mean ± std, 95% bootstrap
+      interval and interquartile mean across seeds.
       Plugins are loaded into this process (fast, trusted code only).
       --checkpoint-every N saves the run to DIR at the first episode boundary
       after every N training steps (agent state, counters, episodes so far);
@@ -30,6 +31,16 @@ Commands:
       --check-only loads both plugins, checks every parameter, creates both
       instances and checks the [expect] figure names, then exits 0 without
       training or writing anything.
+      --jobs N runs N seeds at a time, each in its own process.
+      --set KEY=none removes KEY (--set train.episodes=none --set train.steps=N).
+  sweep SCENARIO.toml --grid KEY=V1,V2,... [--grid ...] [--seeds N] [--jobs N]
+                    [--out DIR] [--metric FIGURE]
+      Every cell of the grid over every seed; sweep.csv and sweep.md give each
+      figure's mean and 95% bootstrap interval per cell, the best marked
+      (rlhost sweep --help).
+  aggregate DIR... [--out DIR]
+      Run folders made separately (one seed each) aggregated as run --seeds
+      would have; refuses runs of different scenarios (rlhost aggregate --help).
   list              Every plugin on the plugin path: id, kind, version, file.
   describe ID       A plugin's parameters (type, default, bounds, doc) and spaces.
   check FILE.so     Conformance checks of every plugin in a library.
@@ -76,7 +87,10 @@ int main(int argc, char** argv) {
     if (command == "describe") return cli::cmd_describe(args, globals);
     if (command == "check") return cli::cmd_check(args, globals);
     if (command == "grade") return cli::cmd_grade(args, globals);
-    throw host::UsageError("unknown command '" + command + "' (run, list, describe, check, grade)");
+    if (command == "sweep") return cli::cmd_sweep(args, globals);
+    if (command == "aggregate") return cli::cmd_aggregate(args, globals);
+    throw host::UsageError("unknown command '" + command +
+                           "' (run, list, describe, check, grade, sweep, aggregate)");
   } catch (const host::UsageError& e) {
     std::fprintf(stderr, "rlhost: error: %s\n", e.what());
     return host::kExitUsage;

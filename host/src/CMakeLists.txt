@@ -13,14 +13,18 @@ add_library(rl_host STATIC
   multi_seed.cpp
   params.cpp
   plugin_library.cpp
+  processes.cpp
   progress.cpp
   registry.cpp
   results.cpp
+  run_folder.cpp
   runner.cpp
   scenario.cpp
   spaces.cpp
+  statistics.cpp
   status.cpp
-  suggest.cpp)
+  suggest.cpp
+  sweep.cpp)
 add_library(rl::host ALIAS rl_host)
 # rl/host/version.hpp: the one place the host's version is written down.
 configure_file(version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/include/rl/host/version.hpp @ONLY)

@@ -2,10 +2,64 @@
 #include <cstdio>
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <rl/host/errors.hpp>
 #include <rl/host/multi_seed.hpp>
+#include <rl/host/processes.hpp>
 #include <rl/host/results.hpp>
 
+#include "suggest.hpp"
+
+namespace fs = std::filesystem;
+
 namespace rl::host {
+
+namespace {
+
+// One expectation across seeds from its per-seed values and verdicts.
+AcrossSeeds across(const Expectation& e, std::vector<double> values,
+                   const std::vector<bool>& passed) {
+  AcrossSeeds a;
+  a.expectation = e;
+  a.values = std::move(values);
+  for (bool p : passed)
+    if (p) ++a.seeds_passed;
+  a.mean = mean_std(a.values).mean;
+  if (e.per_seed) {
+    a.seeds_needed = e.min_seeds.value_or(static_cast<int64_t>(a.values.size()));
+    a.passed = a.seeds_passed >= a.seeds_needed;
+  } else {
+    a.passed = (!e.min || a.mean >= *e.min) && (!e.max || a.mean <= *e.max);
+  }
+  return a;
+}
+
+nlohmann::ordered_json finite(double x) {
+  return std::isfinite(x) ? nlohmann::ordered_json(x) : nlohmann::ordered_json(nullptr);
+}
+
+// What a child process reports before it exits with `status`.
+int report(const char* kind, const std::string& dir, const char* what, int status) {
+  std::fprintf(stderr, "rlhost: %s: %s: %s\n", kind, dir.c_str(), what);
+  return status;
+}
+
+// run_into_folder in a child process: its exit status says how it ended.
+int run_in_child(const FolderRun& run, Registry& registry, const RunOptions& options) {
+  try {
+    run_into_folder(run.scenario, registry, options, run.dir);
+    return kExitPassed;
+  } catch (const Halted&) {
+    return kExitHalted;
+  } catch (const UsageError& e) {
+    return report("error", run.dir, e.what(), kExitUsage);
+  } catch (const PluginError& e) {
+    return report("plugin error", run.dir, e.what(), kExitPluginFailed);
+  } catch (const std::exception& e) {
+    return report("internal error", run.dir, e.what(), kExitPluginFailed);
+  }
+}
+
+}  // namespace
 
 std::vector<SeedRun> run_each_seed(const Scenario& scenario, Registry& registry,
                                    const RunOptions& options,
@@ -26,94 +80,153 @@ std::vector<SeedRun> run_each_seed(const Scenario& scenario, Registry& registry,
   return runs;
 }
 
-MeanStd mean_std(const std::vector<double>& v) {
-  if (v.empty()) return {0.0, 0.0};
-  double sum = 0;
-  for (double x : v) sum += x;
-  const double mean = sum / static_cast<double>(v.size());
-  if (v.size() < 2) return {mean, 0.0};
-  double ss = 0;
-  for (double x : v) ss += (x - mean) * (x - mean);
-  return {mean, std::sqrt(ss / static_cast<double>(v.size() - 1))};
-}
-
 std::vector<AcrossSeeds> check_across_seeds(const Scenario& s, const std::vector<SeedRun>& runs) {
   std::vector<AcrossSeeds> out;
   for (size_t i = 0; i < s.expect.size(); ++i) {
-    AcrossSeeds a;
-    a.expectation = s.expect[i];
+    std::vector<double> values;
+    std::vector<bool> passed;
     for (const auto& run : runs) {
-      a.values.push_back(run.expectations[i].value);
-      if (run.expectations[i].passed) ++a.seeds_passed;
+      values.push_back(run.expectations[i].value);
+      passed.push_back(run.expectations[i].passed);
     }
-    a.mean = mean_std(a.values).mean;
-    const auto& e = a.expectation;
-    if (e.per_seed) {
-      a.seeds_needed = e.min_seeds.value_or(static_cast<int64_t>(runs.size()));
-      a.passed = a.seeds_passed >= a.seeds_needed;
-    } else {
-      a.passed = (!e.min || a.mean >= *e.min) && (!e.max || a.mean <= *e.max);
-    }
-    out.push_back(std::move(a));
+    out.push_back(across(s.expect[i], std::move(values), passed));
   }
   return out;
 }
 
-namespace {
+bool run_into_folder(const Scenario& scenario, Registry& registry, RunOptions options,
+                     const std::string& dir) {
+  options.checkpoint_dir = dir;
+  const RunResult result = run_scenario(scenario, registry, options);
+  const auto expectations = check_expectations(scenario, result);
+  bool passed = true;
+  for (const auto& e : expectations) passed = passed && e.passed;
+  write_scenario_copy(dir, scenario, options.agent_override);
+  write_results(dir, scenario, result, expectations, passed);
+  return passed;
+}
 
-std::string pm(const MeanStd& m) {
-  char buf[96];
-  std::snprintf(buf, sizeof buf, "%.4g ± %.2g", m.mean, m.std);
+void run_into_folders(const std::vector<FolderRun>& runs, Registry& registry,
+                      const RunOptions& options, unsigned jobs,
+                      const std::function<void(size_t)>& after_each) {
+  if (jobs <= 1) {
+    for (size_t i = 0; i < runs.size(); ++i) {
+      run_into_folder(runs[i].scenario, registry, options, runs[i].dir);
+      if (after_each) after_each(i);
+    }
+    return;
+  }
+  RunOptions child = options;
+  child.progress = false;  // several bars on one terminal would be noise
+  const auto status = run_in_child_processes(
+      runs.size(), jobs, [&](size_t i) { return run_in_child(runs[i], registry, child); },
+      [&](size_t i, int code) {
+        if (code == 0 && after_each) after_each(i);
+      });
+  bool halted = false;
+  for (size_t i = 0; i < runs.size(); ++i) {
+    const std::string& dir = runs[i].dir;
+    if (status[i] == kExitUsage) throw UsageError(dir + ": this run stopped with the error above");
+    if (status[i] == kExitHalted) halted = true;
+    if (status[i] > 128)
+      throw PluginError(dir + ": the process of this run was killed by signal " +
+                        std::to_string(status[i] - 128));
+    if (status[i] != 0 && status[i] != kExitHalted && status[i] != -1)
+      throw PluginError(dir + ": this run failed with the error above");
+  }
+  if (halted) throw Halted("halted at a checkpoint (--halt-after)");
+  for (size_t i = 0; i < runs.size(); ++i)
+    if (status[i] == -1) throw PluginError(runs[i].dir + ": could not start a process for it");
+}
+
+const FigureAcrossSeeds* SeedsSummary::figure(const std::string& name) const {
+  for (const auto& f : figures)
+    if (f.name == name) return &f;
+  return nullptr;
+}
+
+SeedsSummary summarise_seeds(const Scenario& s, const std::vector<RunFolder>& runs) {
+  SeedsSummary out;
+  for (const auto& r : runs) out.seeds.push_back(r.seed);
+  if (!runs.empty()) {
+    for (const auto& [name, value] : runs[0].figures) {
+      (void)value;
+      FigureAcrossSeeds f;
+      f.name = name;
+      for (const auto& r : runs)
+        if (auto v = figure_value(r, name)) f.values.push_back(*v);
+      f.stats = across_seeds(f.values);
+      out.figures.push_back(std::move(f));
+    }
+  }
+  for (const auto& e : s.expect) {
+    std::vector<double> values;
+    std::vector<bool> passed;
+    for (const auto& r : runs) {
+      const auto v = figure_value(r, e.figure);
+      if (!v) {
+        std::vector<std::string> names;
+        for (const auto& f : r.figures) names.push_back(f.first);
+        throw UsageError(e.where + ": the run in " + r.dir + " has no figure '" + e.figure + "'" +
+                         did_you_mean(e.figure, names) + "; it has: " + join(names, ", "));
+      }
+      values.push_back(*v);
+      passed.push_back((!e.min || *v >= *e.min) && (!e.max || *v <= *e.max));
+    }
+    out.checks.push_back(across(e, std::move(values), passed));
+    out.passed = out.passed && out.checks.back().passed;
+  }
+  return out;
+}
+
+std::string mean_std_ci_text(const AcrossSeedsStats& m) {
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "%.4g ± %.2g [%.4g, %.4g]", m.mean, m.std, m.ci95.low,
+                m.ci95.high);
   return buf;
 }
 
-nlohmann::ordered_json finite(double x) {
-  return std::isfinite(x) ? nlohmann::ordered_json(x) : nlohmann::ordered_json(nullptr);
-}
-
-}  // namespace
-
-void write_seed_summary(const std::string& dir, const Scenario& s, const std::vector<SeedRun>& runs,
-                        const std::vector<AcrossSeeds>& checks, bool passed) {
+void write_seeds_summary(const std::string& dir, const Scenario& s,
+                         const std::vector<RunFolder>& runs, const SeedsSummary& summary) {
   using json = nlohmann::ordered_json;
   json j;
   j["scenario"] = s.name;
   j["description"] = s.description;
-  j["env"] = runs.empty() ? "" : runs[0].result.env_id;
-  j["agent"] = runs.empty() ? "" : runs[0].result.agent_id;
+  j["env"] = runs.empty() ? "" : runs[0].env_id;
+  j["agent"] = runs.empty() ? "" : runs[0].agent_id;
   json seeds = json::array(), folders = json::array();
+  std::error_code ec;
+  const fs::path base = fs::weakly_canonical(dir, ec);
   for (const auto& r : runs) {
     seeds.push_back(r.seed);
-    folders.push_back("seed-" + std::to_string(r.seed));
+    folders.push_back(fs::weakly_canonical(r.dir, ec).lexically_relative(base).string());
   }
   j["seeds"] = seeds;
   j["runs"] = folders;
+  j["statistics"] = {
+      {"std", "sample standard deviation (n - 1) across seeds"},
+      {"ci95", "95% percentile bootstrap interval of the mean across seeds, " +
+                   std::to_string(kBootstrapResamples) + " resamples, fixed seed " +
+                   std::to_string(kBootstrapSeed)},
+      {"iqm", "interquartile mean: the mean after dropping floor(n/4) seeds from each end"}};
 
-  // Every figure of the first run, across all runs.
   json figs = json::object();
-  if (!runs.empty()) {
-    const auto first = figures(runs[0].result);
-    for (size_t k = 0; k < first.size(); ++k) {
-      std::vector<double> values;
-      for (const auto& r : runs) {
-        for (const auto& [name, value] : figures(r.result))
-          if (name == first[k].first) values.push_back(value);
-      }
-      const MeanStd m = mean_std(values);
-      json f;
-      f["mean"] = finite(m.mean);
-      f["std"] = finite(m.std);
-      f["text"] = pm(m);
-      json per = json::array();
-      for (double v : values) per.push_back(finite(v));
-      f["per_seed"] = per;
-      figs[first[k].first] = f;
-    }
+  for (const auto& f : summary.figures) {
+    json x;
+    x["mean"] = finite(f.stats.mean);
+    x["std"] = finite(f.stats.std);
+    x["ci95"] = json::array({finite(f.stats.ci95.low), finite(f.stats.ci95.high)});
+    x["iqm"] = finite(f.stats.iqm);
+    x["text"] = mean_std_ci_text(f.stats);
+    json per = json::array();
+    for (double v : f.values) per.push_back(finite(v));
+    x["per_seed"] = per;
+    figs[f.name] = x;
   }
   j["figures"] = figs;
 
   json expect = json::array();
-  for (const auto& c : checks) {
+  for (const auto& c : summary.checks) {
     json x;
     x["figure"] = c.expectation.figure;
     if (c.expectation.min) x["min"] = *c.expectation.min;
@@ -131,9 +244,10 @@ void write_seed_summary(const std::string& dir, const Scenario& s, const std::ve
     expect.push_back(x);
   }
   j["expect"] = expect;
-  j["passed"] = passed;
-  std::filesystem::create_directories(dir);
-  write_file_atomic((std::filesystem::path(dir) / "summary.json").string(), j.dump(2) + "\n");
+  j["passed"] = summary.passed;
+  fs::create_directories(dir, ec);
+  if (ec) throw UsageError("cannot create the output folder '" + dir + "': " + ec.message());
+  write_file_atomic((fs::path(dir) / "summary.json").string(), j.dump(2) + "\n");
 }
 
 }  // namespace rl::host

@@ -2,6 +2,7 @@
 #include <rl/host/errors.hpp>
 #include <rl/host/params.hpp>
 #include <rl/host/scenario.hpp>
+#include <rl/sdk/format.hpp>
 #include <sstream>
 
 #include "suggest.hpp"
@@ -32,8 +33,29 @@ std::vector<std::string> split_key(const std::string& key) {
   return parts;
 }
 
+// --set KEY=none: removes KEY, which must be there.
+void remove_key(toml::table& root, const Override& o, const std::vector<std::string>& parts) {
+  toml::table* t = &root;
+  for (size_t i = 0; i < parts.size(); ++i) {
+    toml::node* n = t->get(parts[i]);
+    if (n == nullptr) {
+      std::vector<std::string> keys;
+      for (const auto& [k, v] : *t) keys.emplace_back(k.str());
+      throw UsageError("--set " + o.key + "=none: the scenario has no '" + parts[i] + "'" +
+                       (i == 0 ? std::string() : " in [" + parts[i - 1] + "]") +
+                       did_you_mean(parts[i], keys) + " to remove");
+    }
+    if (i + 1 == parts.size()) break;
+    if (!n->is_table())
+      throw UsageError("--set " + o.key + ": '" + parts[i] + "' is not a table in the scenario");
+    t = n->as_table();
+  }
+  t->erase(parts.back());
+}
+
 void apply_override(toml::table& root, const Override& o) {
   const auto parts = split_key(o.key);
+  if (o.value == "none") return remove_key(root, o, parts);
   toml::table* t = &root;
   for (size_t i = 0; i + 1 < parts.size(); ++i) {
     toml::node* next = t->get(parts[i]);
@@ -162,6 +184,30 @@ void read_run(const toml::table& t, Scenario& s, const std::string& f) {
   s.isolate_agent = isolation == "process";
 }
 
+// [sweep]: metric, minimize, and [sweep.grid] of non-empty lists.
+void read_sweep(const toml::table& t, Scenario& s, const std::string& f) {
+  check_keys(t, "sweep", {"grid", "metric", "minimize"}, f);
+  s.sweep.where = location(t, f);
+  s.sweep.metric = get_string(t, "metric", "sweep", f, false);
+  if (const toml::node* n = t.get("minimize")) {
+    auto v = n->value_exact<bool>();
+    if (!v) throw UsageError(location(*n, f) + ": sweep.minimize must be true or false");
+    s.sweep.minimize = *v;
+  }
+  const toml::table* grid = table_at(t, "grid", f, false);
+  if (grid == nullptr) return;
+  for (const auto& [key, value] : *grid) {
+    const std::string k(key.str());
+    const toml::array* a = value.as_array();
+    if (a == nullptr || a->empty())
+      throw UsageError(location(value, f) + ": sweep.grid.\"" + k +
+                       "\" must be a non-empty list of values, such as [0.05, 0.1, 0.2]");
+    SweepTable::Axis axis{k, {}};
+    for (const auto& e : *a) axis.values.push_back(toml_value_text(e));
+    s.sweep.grid.push_back(std::move(axis));
+  }
+}
+
 // The figure must be known (or a metric), its bounds a table of min, max,
 // per_seed and min_seeds.
 void check_figure(const Expectation& e) {
@@ -213,6 +259,17 @@ Expectation read_expectation(const toml::key& key, const toml::node& value, cons
 
 }  // namespace
 
+std::string toml_value_text(const toml::node& v) {
+  if (auto d = v.value_exact<double>()) {
+    std::string t = rl::sdk::format_number(*d);
+    if (t.find_first_of(".eni") == std::string::npos) t += ".0";
+    return t;
+  }
+  std::ostringstream out;
+  v.visit([&](const auto& n) { out << toml::toml_formatter(n, toml::format_flags::none); });
+  return out.str();
+}
+
 const std::vector<std::string>& known_figures() {
   static const std::vector<std::string> figures = {
       "train.episodes",         "train.steps",      "train.mean_return",
@@ -245,8 +302,8 @@ Scenario load_scenario(const std::string& path, const std::vector<Override>& ove
   for (const auto& o : overrides) apply_override(s.root, o);
 
   const std::string& f = s.file;
-  check_keys(s.root, "", {"name", "description", "env", "agent", "train", "eval", "run", "expect"},
-             f);
+  check_keys(s.root, "",
+             {"name", "description", "env", "agent", "train", "eval", "run", "expect", "sweep"}, f);
   s.name = get_string(s.root, "name", "", f, false);
   if (s.name.empty()) s.name = std::filesystem::path(path).stem().string();
   s.description = get_string(s.root, "description", "", f, false);
@@ -255,6 +312,7 @@ Scenario load_scenario(const std::string& path, const std::vector<Override>& ove
   if (const toml::table* t = table_at(s.root, "train", f, false)) read_train(*t, s, f);
   if (const toml::table* t = table_at(s.root, "eval", f, false)) read_eval(*t, s, f);
   if (const toml::table* t = table_at(s.root, "run", f, false)) read_run(*t, s, f);
+  if (const toml::table* t = table_at(s.root, "sweep", f, false)) read_sweep(*t, s, f);
   if (const toml::table* t = table_at(s.root, "expect", f, false))
     for (const auto& [key, value] : *t) s.expect.push_back(read_expectation(key, value, f));
   return s;

@@ -11,7 +11,15 @@ add_library(rl_test_no_entry MODULE plugins/no_entry.c)
 set_target_properties(rl_test_no_entry PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/test_plugins)
 
 rl_add_test(test_host
-  SOURCES host_errors_test.cpp host_unit_test.cpp determinism_test.cpp run_helpers.cpp
+  SOURCES host_errors_test.cpp host_unit_test.cpp determinism_test.cpp statistics_test.cpp
+          run_helpers.cpp
   LIBRARIES rl::host rl::host_internal
   DEPENDS rlhost rl_test_abi_mismatch rl_test_bad_action rl_test_bad_discrete_action
           rl_test_bad_state rl_test_create_fails rl_test_no_entry rl_td rl_gridworld rl_baselines rl_c_random)
+
+# rlhost run --jobs, sweep and aggregate, through the executable.
+find_package(nlohmann_json 3 REQUIRED)
+rl_add_test(test_sweep
+  SOURCES sweep_test.cpp run_helpers.cpp
+  LIBRARIES nlohmann_json::nlohmann_json
+  DEPENDS rlhost rl_td rl_gridworld)

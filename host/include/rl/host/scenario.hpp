@@ -28,6 +28,18 @@ struct Expectation {
   std::string where;  // file:line:column of the entry
 };
 
+// [sweep]: the grid `rlhost sweep` runs (rlhost run ignores the table).
+struct SweepTable {
+  struct Axis {
+    std::string key;                  // a dotted path, as --set takes it
+    std::vector<std::string> values;  // TOML value texts
+  };
+  std::vector<Axis> grid;  // [sweep.grid]: "agent.params.alpha" = [0.05, 0.1]
+  std::string metric;      // the figure that picks the best cell ("": the default)
+  bool minimize = false;   // the best cell has the lowest mean of `metric`
+  std::string where;       // file:line:column of [sweep]
+};
+
 struct Scenario {
   std::string file;  // as given
   std::string dir;   // folder of the file (relative plugin paths)
@@ -44,11 +56,13 @@ struct Scenario {
   // [run] isolation = "process": the agent runs in a sandboxed worker
   // (rl/isolation/isolated_source.hpp); "none" (the default) loads it here.
   bool isolate_agent = false;
+  SweepTable sweep;
   toml::table root;  // the whole (overridden) file; owns what the pointers see
 };
 
 // One --set KEY=VALUE: KEY a dotted path (segments may be "quoted"), VALUE a
-// TOML value (a bare word is taken as a string).
+// TOML value (a bare word is taken as a string). VALUE `none` removes the
+// key (the string "none" is --set 'KEY="none"').
 struct Override {
   std::string key, value;
 };
@@ -57,6 +71,10 @@ Override parse_override(const std::string& assignment);
 // Reads and checks a scenario. Throws UsageError with file:line:column for a
 // malformed file, an unknown key (with the closest known one) or a bad value.
 Scenario load_scenario(const std::string& path, const std::vector<Override>& overrides = {});
+
+// A value as TOML text that reads back the same: a float in its shortest
+// form (0.1, not toml++'s 0.10000000000000001), still a float (1.0).
+std::string toml_value_text(const toml::node& value);
 
 // Figures an expectation may name without a metrics prefix.
 const std::vector<std::string>& known_figures();
