@@ -171,9 +171,10 @@ int cmd_sweep(Args& args, const Globals& globals) {
     ++finished;
     if (quiet) return;
     const host::RunFolder f = host::read_run_folder(runs[i].dir);
+    const std::string count =
+        "[" + std::to_string(finished) + "/" + std::to_string(runs.size()) + "]";
     std::printf(
-        "[%zu/%zu]   %-36s %s = %s\n", finished, runs.size(), runs[i].dir.c_str(),
-        by.figure.c_str(),
+        "%-9s %-36s %s = %s\n", count.c_str(), runs[i].dir.c_str(), by.figure.c_str(),
         host::format_number(host::figure_value(f, by.figure).value_or(std::nan(""))).c_str());
     std::fflush(stdout);
   });

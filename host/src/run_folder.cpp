@@ -25,6 +25,21 @@ void absolute_plugin(toml::table& root, const std::string& section, const std::s
   t->insert_or_assign("plugin", fs::absolute(fs::path(dir) / *plugin).lexically_normal().string());
 }
 
+// The table as a TOML file: its values, then each sub-table under its
+// [header] (inline tables, such as an expectation's bounds, stay inline).
+void write_toml(const toml::table& t, const std::string& path, std::string& out) {
+  for (const auto& [key, value] : t)
+    if (!value.is_table() || value.as_table()->is_inline())
+      out += toml_key_text(std::string(key.str())) + " = " + toml_value_text(value) + "\n";
+  for (const auto& [key, value] : t)
+    if (value.is_table() && !value.as_table()->is_inline()) {
+      const std::string sub =
+          path + (path.empty() ? "" : ".") + toml_key_text(std::string(key.str()));
+      out += "\n[" + sub + "]\n";
+      write_toml(*value.as_table(), sub, out);
+    }
+}
+
 void flatten_toml(const toml::table& t, const std::string& prefix,
                   std::vector<std::pair<std::string, std::string>>& out) {
   for (const auto& [key, value] : t) {
@@ -103,13 +118,12 @@ void write_scenario_copy(const std::string& dir, const Scenario& s,
       agent->erase("id");
     }
   }
-  std::ostringstream out;
-  out << "# The scenario as this run ran it (overrides applied), written by rlhost.\n"
-      << root << "\n";
+  std::string out = "# The scenario as this run ran it (overrides applied), written by rlhost.\n";
+  write_toml(root, "", out);
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec) throw UsageError("cannot create the output folder '" + dir + "': " + ec.message());
-  write_file_atomic((fs::path(dir) / "scenario.toml").string(), out.str());
+  write_file_atomic((fs::path(dir) / "scenario.toml").string(), out);
 }
 
 RunFolder read_run_folder(const std::string& dir) {

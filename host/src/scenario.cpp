@@ -1,3 +1,4 @@
+#include <cctype>
 #include <filesystem>
 #include <rl/host/errors.hpp>
 #include <rl/host/params.hpp>
@@ -41,9 +42,10 @@ void remove_key(toml::table& root, const Override& o, const std::vector<std::str
     if (n == nullptr) {
       std::vector<std::string> keys;
       for (const auto& [k, v] : *t) keys.emplace_back(k.str());
-      throw UsageError("--set " + o.key + "=none: the scenario has no '" + parts[i] + "'" +
-                       (i == 0 ? std::string() : " in [" + parts[i - 1] + "]") +
-                       did_you_mean(parts[i], keys) + " to remove");
+      throw UsageError(
+          "--set " + o.key + "=none: the scenario has no '" + parts[i] + "'" +
+          (i == 0 ? std::string() : " in [" + join({parts.begin(), parts.begin() + i}, ".") + "]") +
+          did_you_mean(parts[i], keys) + " to remove");
     }
     if (i + 1 == parts.size()) break;
     if (!n->is_table())
@@ -259,11 +261,33 @@ Expectation read_expectation(const toml::key& key, const toml::node& value, cons
 
 }  // namespace
 
+std::string toml_key_text(const std::string& key) {
+  bool bare = !key.empty();
+  for (char c : key)
+    bare = bare && (std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-');
+  if (bare) return key;
+  std::string out = "\"";
+  for (char c : key) out += (c == '"' || c == '\\') ? std::string("\\") + c : std::string(1, c);
+  return out + "\"";
+}
+
 std::string toml_value_text(const toml::node& v) {
   if (auto d = v.value_exact<double>()) {
     std::string t = rl::sdk::format_number(*d);
     if (t.find_first_of(".eni") == std::string::npos) t += ".0";
     return t;
+  }
+  if (const toml::array* a = v.as_array()) {
+    std::string out = "[";
+    for (size_t i = 0; i < a->size(); ++i) out += (i ? ", " : "") + toml_value_text(*a->get(i));
+    return out + "]";
+  }
+  if (const toml::table* t = v.as_table()) {
+    std::string out = "{";
+    for (const auto& [key, value] : *t)
+      out += std::string(out.size() > 1 ? ", " : " ") + toml_key_text(std::string(key.str())) +
+             " = " + toml_value_text(value);
+    return out + (out.size() > 1 ? " }" : "}");
   }
   std::ostringstream out;
   v.visit([&](const auto& n) { out << toml::toml_formatter(n, toml::format_flags::none); });

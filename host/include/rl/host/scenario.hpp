@@ -73,8 +73,10 @@ Override parse_override(const std::string& assignment);
 Scenario load_scenario(const std::string& path, const std::vector<Override>& overrides = {});
 
 // A value as TOML text that reads back the same: a float in its shortest
-// form (0.1, not toml++'s 0.10000000000000001), still a float (1.0).
+// form (0.1, not toml++'s 0.10000000000000001), still a float (1.0);
+// arrays and tables inline. A key as TOML text: bare, or "quoted".
 std::string toml_value_text(const toml::node& value);
+std::string toml_key_text(const std::string& key);
 
 // Figures an expectation may name without a metrics prefix.
 const std::vector<std::string>& known_figures();
