@@ -8,7 +8,10 @@ add_executable(rlhost
   cmd_check.cpp
   cmd_eval.cpp
   cmd_grade.cpp
-  scenario_lookup.cpp)
+  cmd_sweep.cpp
+  cmd_aggregate.cpp
+  scenario_lookup.cpp
+  seeds_report.cpp)
 target_link_libraries(rlhost PRIVATE rl_host rl_host_internal rl_conformance rl_isolation rl_grade)
 # rlhost run NAME looks NAME up in PREFIX/share/rlhost/scenarios (installed by
 # host/package/).

@@ -6,6 +6,7 @@
 #include <rl/host/errors.hpp>
 #include <rl/host/results.hpp>
 #include <rl/host/run.hpp>
+#include <rl/host/run_folder.hpp>
 #include <rl/host/runner.hpp>
 #include <rl/host/saved_agent.hpp>
 #include <rl/host/scenario.hpp>
@@ -171,8 +172,7 @@ int cmd_eval(Args& args, const Globals& globals) {
   bool passed = true;
   for (const auto& e : expectations) passed = passed && e.passed;
   host::write_results(out_dir, scenario, result, expectations, passed);
-  host::write_file_atomic((fs::path(out_dir) / "scenario.toml").string(),
-                          host::resolved_scenario_text(scenario, std::nullopt));
+  host::write_scenario_copy(out_dir, scenario, std::nullopt);
   if (!quiet) print(scenario, result, expectations, passed, out_dir);
   return passed ? host::kExitPassed : host::kExitExpectationFailed;
 }

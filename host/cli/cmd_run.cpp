@@ -9,6 +9,7 @@
 #include <rl/host/multi_seed.hpp>
 #include <rl/host/results.hpp>
 #include <rl/host/run.hpp>
+#include <rl/host/run_folder.hpp>
 #include <rl/host/runner.hpp>
 #include <rl/host/scenario.hpp>
 #include <rl/host/value_grid.hpp>
@@ -16,16 +17,17 @@
 
 #include "commands.hpp"
 #include "scenario_lookup.hpp"
+#include "seeds_report.hpp"
 
 namespace rl::cli {
 
 namespace {
 
 const char* const kRunHelp =
-    R"(usage: rlhost run SCENARIO.toml [--out DIR] [--seed N | --seeds N] [--set KEY=VALUE]...
+    R"(usage: rlhost run SCENARIO.toml [--out DIR] [--seed N | --seeds N [--jobs N]] [--set KEY=VALUE]...
                   [--agent FILE.so] [--isolate] [--render[=N]] [--quiet]
                   [--checkpoint-every N] [--halt-after K] [--check-only]
-       rlhost run --resume DIR [--halt-after K] [--quiet]
+       rlhost run --resume DIR [--halt-after K] [--jobs N] [--quiet]
 
 Trains and evaluates as the scenario says, writes DIR (default
 runs/<scenario-name>-<seed>/) and checks the scenario's [expect] table.
@@ -55,8 +57,12 @@ always isolates. A run continued with --resume is isolated as it was started.
 
   --out DIR           where the results go
   --seed N            the run seed (train.seed)
-  --seeds N           seeds 1..N, each into DIR/seed-<s>/, with mean ± std
-  --set KEY=VALUE     override a scenario key by its dotted path
+  --seeds N           seeds 1..N, each into DIR/seed-<s>/, and DIR/summary.json:
+                      mean ± std, 95% bootstrap interval and IQM across seeds
+  --jobs N            run N seeds at a time, each in its own process (same
+                      results as one at a time; default 1)
+  --set KEY=VALUE     override a scenario key by its dotted path; KEY=none
+                      removes it (--set train.episodes=none --set train.steps=N)
   --agent FILE.so     replace the scenario's agent
   --isolate           run the agent in a sandboxed worker (see above)
   --render[=N]        PNGs of the first N evaluation episodes
@@ -116,9 +122,8 @@ void print_renders(const host::RunResult& result, const std::string& out_dir) {
   std::printf("render    %s -> %s\n", names.c_str(), out_dir.c_str());
 }
 
-// A run that stopped after it started: write what it has, say so.
-int stopped(const host::RunStopped& e, const host::Scenario& scenario, const std::string& dir) {
-  host::write_results(dir, scenario, e.partial(), {}, false);
+// A run that stopped after it started (run_into_folder wrote what it had): say so.
+int stopped(const host::RunStopped& e, const std::string& dir) {
   std::fprintf(
       stderr,
       "rlhost: %s: %s; wrote the %zu finished episodes and summary.json (status %s) to %s\n",
@@ -130,36 +135,23 @@ int stopped(const host::RunStopped& e, const host::Scenario& scenario, const std
 // One run into DIR (and its checkpoints, when asked for).
 int run_one(const host::Scenario& scenario, host::Registry& registry, host::RunOptions options,
             const std::string& out_dir, bool quiet) {
-  options.checkpoint_dir = out_dir;
-  host::RunResult result;
+  host::FolderResult run;
   try {
-    result = host::run_scenario(scenario, registry, options);
+    run = host::run_into_folder(scenario, registry, std::move(options), out_dir);
   } catch (const host::RunStopped& e) {
-    return stopped(e, scenario, out_dir);
+    return stopped(e, out_dir);
   }
-  std::vector<host::ExpectationResult> expectations;
-  try {
-    expectations = host::check_expectations(scenario, result);
-  } catch (const host::UsageError& e) {  // a figure that cannot be computed
-    result.status = "failed";
-    result.reason = e.what();
-    host::write_results(out_dir, scenario, result, {}, false);
-    throw;
-  }
-  bool passed = true;
-  for (const auto& e : expectations) passed = passed && e.passed;
-  host::write_results(out_dir, scenario, result, expectations, passed);
-
+  const host::RunResult& result = run.result;
   if (!quiet) {
-    print_summary(scenario, result, expectations);
+    print_summary(scenario, result, run.expectations);
     print_renders(result, out_dir);
     if (result.grid && result.grid->cols <= 40)
       std::printf("\n%s\n", host::draw_values(result).c_str());
     else if (result.values)
       std::printf("values    v(s) and greedy actions: %s/values.txt\n", out_dir.c_str());
-    std::printf("result    %s -> %s\n", passed ? "PASSED" : "FAILED", out_dir.c_str());
+    std::printf("result    %s -> %s\n", run.passed ? "PASSED" : "FAILED", out_dir.c_str());
   }
-  return passed ? host::kExitPassed : host::kExitExpectationFailed;
+  return run.passed ? host::kExitPassed : host::kExitExpectationFailed;
 }
 
 // --check-only: everything a run does before its first episode, then stop.
@@ -183,53 +175,40 @@ int check_only(const host::Scenario& scenario, host::Registry& registry,
   return host::kExitPassed;
 }
 
-// One run per seed into DIR/seed-<s>/, then DIR/summary.json across seeds.
-int run_seeds(const host::Scenario& scenario, host::Registry& registry, host::RunOptions options,
-              const std::string& out_dir, bool quiet) {
-  options.checkpoint_dir = out_dir;
-  size_t finished = 0;
-  std::vector<host::SeedRun> runs;
+// One run per seed into DIR/seed-<s>/ (`jobs` at a time, each in its own
+// process when more than one), then DIR/summary.json across seeds, read
+// back from the seed folders.
+int run_seeds(const host::Scenario& scenario, host::Registry& registry,
+              const host::RunOptions& options, const std::string& out_dir, unsigned jobs,
+              bool quiet) {
+  std::vector<host::FolderRun> tasks;
+  for (uint64_t seed : scenario.seeds) {
+    host::FolderRun t{scenario, out_dir + "/seed-" + std::to_string(seed)};
+    t.scenario.seed = seed;
+    tasks.push_back(std::move(t));
+  }
   try {
-    runs = host::run_each_seed(scenario, registry, options, [&](const host::SeedRun& run) {
-      host::Scenario one = scenario;
-      one.seed = run.seed;
-      host::write_results(out_dir + "/seed-" + std::to_string(run.seed), one, run.result,
-                          run.expectations, run.passed);
-      ++finished;
-      if (!quiet)
-        std::printf("seed %-6llu eval return %12s ± %-10s (%s)\n",
-                    static_cast<unsigned long long>(run.seed),
-                    fig(run.result.eval.mean_return).c_str(),
-                    fig(run.result.eval.std_return).c_str(), run.passed ? "pass" : "FAIL");
+    host::run_into_folders(tasks, registry, options, jobs, [&](size_t i) {
+      if (quiet) return;
+      const host::RunFolder f = host::read_run_folder(tasks[i].dir);
+      std::printf(
+          "seed %-6llu eval return %.4f ± %.4f  (%s)\n", static_cast<unsigned long long>(f.seed),
+          host::figure_value(f, "eval.mean_return").value_or(0.0),
+          host::figure_value(f, "eval.std_return").value_or(0.0), f.passed ? "pass" : "FAIL");
+      std::fflush(stdout);
     });
-  } catch (const host::RunStopped& e) {  // seeds run in order: the one after those finished
-    host::Scenario one = scenario;
-    one.seed = scenario.seeds.at(finished);
-    return stopped(e, one, out_dir + "/seed-" + std::to_string(one.seed));
+  } catch (const host::RunStopped& e) {  // one at a time: the run that stopped
+    return stopped(e, "its seed folder in " + out_dir);
+  } catch (const host::SeedsStopped& e) {
+    std::fprintf(stderr, "rlhost: run interrupted: %s\n", e.what());
+    return e.exit_status();
   }
-  const auto checks = host::check_across_seeds(scenario, runs);
-  bool passed = true;
-  for (const auto& c : checks) passed = passed && c.passed;
-  host::write_seed_summary(out_dir, scenario, runs, checks, passed);
-  if (!quiet) {
-    std::vector<double> returns;
-    for (const auto& r : runs) returns.push_back(r.result.eval.mean_return);
-    const auto m = host::mean_std(returns);
-    std::printf("eval.mean_return across %zu seeds: %s ± %s\n", runs.size(), fig(m.mean).c_str(),
-                host::significant(m.std, 3).c_str());
-    for (const auto& c : checks) {
-      if (c.expectation.per_seed)
-        std::printf("expect    %-24s %lld of %zu seeds pass (need %lld)  %s\n",
-                    c.expectation.figure.c_str(), static_cast<long long>(c.seeds_passed),
-                    runs.size(), static_cast<long long>(c.seeds_needed),
-                    c.passed ? "pass" : "FAIL");
-      else
-        std::printf("expect    %-24s mean %12s  %s\n", c.expectation.figure.c_str(),
-                    fig(c.mean).c_str(), c.passed ? "pass" : "FAIL");
-    }
-    std::printf("result    %s -> %s\n", passed ? "PASSED" : "FAILED", out_dir.c_str());
-  }
-  return passed ? host::kExitPassed : host::kExitExpectationFailed;
+  std::vector<host::RunFolder> folders;
+  for (const auto& t : tasks) folders.push_back(host::read_run_folder(t.dir));
+  const host::SeedsSummary summary = host::summarise_seeds(scenario, folders);
+  host::write_seeds_summary(out_dir, scenario, folders, summary);
+  if (!quiet) print_seeds_summary(summary, out_dir);
+  return summary.passed ? host::kExitPassed : host::kExitExpectationFailed;
 }
 
 // The scenario and options of a checkpointed run in DIR (--resume DIR).
@@ -274,6 +253,7 @@ int cmd_run(Args& args, const Globals& globals) {
   std::vector<host::Override> overrides;
   host::RunOptions options;
   bool quiet = false, fresh_options = false, isolate = false, check = false;
+  unsigned jobs = 1;
   while (!args.done()) {
     if (auto v = args.option("--out")) {
       out_dir = *v;
@@ -286,6 +266,8 @@ int cmd_run(Args& args, const Globals& globals) {
       std::string list = "[";
       for (uint64_t i = 1; i <= n; ++i) list += (i > 1 ? ", " : "") + std::to_string(i);
       overrides.push_back({"train.seeds", list + "]"});
+    } else if (auto v = args.option("--jobs")) {
+      jobs = parse_jobs(*v);
     } else if (auto v = args.option("--set")) {
       overrides.push_back(host::parse_override(*v));
     } else if (auto v = args.option("--agent")) {
@@ -312,10 +294,10 @@ int cmd_run(Args& args, const Globals& globals) {
     } else if (args.flag("--quiet") || args.flag("-q")) {
       quiet = true;
     } else if (args.peek().rfind("-", 0) == 0) {
-      throw host::UsageError(
-          "run: unknown option '" + args.peek() +
-          "' (--out, --seed, --seeds, --set, --agent, --isolate, --render, --checkpoint-every, "
-          "--resume, --halt-after, --check-only, --quiet)");
+      throw host::UsageError("run: unknown option '" + args.peek() +
+                             "' (--out, --seed, --seeds, --jobs, --set, --agent, --isolate, "
+                             "--render, --checkpoint-every, "
+                             "--resume, --halt-after, --check-only, --quiet)");
     } else if (scenario_path.empty()) {
       scenario_path = args.next();
     } else {
@@ -327,7 +309,7 @@ int cmd_run(Args& args, const Globals& globals) {
         options.render_episodes != 0 || options.checkpoint_every != 0 || check)
       throw host::UsageError(
           "--resume DIR continues the run in DIR as it was started (see "
-          "DIR/run.json); give only --halt-after and --quiet beside it");
+          "DIR/run.json); give only --halt-after, --jobs and --quiet beside it");
     resume_invocation(resume_dir, scenario_path, overrides, options, isolate);
     out_dir = resume_dir;
   }
@@ -350,7 +332,8 @@ int cmd_run(Args& args, const Globals& globals) {
   options.stream_episodes = true;
   host::install_interrupt_handlers();
   try {
-    if (!scenario.seeds.empty()) return run_seeds(scenario, registry, options, out_dir, quiet);
+    if (!scenario.seeds.empty())
+      return run_seeds(scenario, registry, options, out_dir, jobs, quiet);
     return run_one(scenario, registry, options, out_dir, quiet);
   } catch (const host::Halted& h) {
     std::fprintf(stderr, "rlhost: %s; continue with: rlhost run --resume %s\n", h.what(),

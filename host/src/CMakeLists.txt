@@ -18,18 +18,22 @@ add_library(rl_host STATIC
   params.cpp
   periodic_eval.cpp
   plugin_library.cpp
+  processes.cpp
   progress.cpp
   registry.cpp
   results.cpp
   run_files.cpp
+  run_folder.cpp
   runner.cpp
   saved_agent.cpp
   scenario.cpp
   scenario_checks.cpp
   spaces.cpp
+  statistics.cpp
   status.cpp
   value_grid.cpp
-  suggest.cpp)
+  suggest.cpp
+  sweep.cpp)
 add_library(rl::host ALIAS rl_host)
 # rl/host/version.hpp: the one place the host's version is written down.
 configure_file(version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/include/rl/host/version.hpp @ONLY)

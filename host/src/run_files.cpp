@@ -30,8 +30,6 @@ void Run::keep_agent_files() const {
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec) throw UsageError("cannot create the output folder '" + dir + "': " + ec.message());
-  write_file_atomic((fs::path(dir) / "scenario.toml").string(),
-                    resolved_scenario_text(s_, options_.agent_override));
   if (find_extension<rl_agent_state_t>(*agent_) == nullptr) return;
   SavedAgent saved;
   saved.agent_id = out_.agent_id;

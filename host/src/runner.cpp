@@ -4,8 +4,8 @@
 #include <rl/host/calls.hpp>
 #include <rl/host/checkpoint.hpp>
 #include <rl/host/errors.hpp>
-#include <rl/host/metric_names.hpp>
 #include <rl/host/interrupt.hpp>
+#include <rl/host/metric_names.hpp>
 #include <rl/host/run.hpp>
 #include <rl/host/scenario_checks.hpp>
 #include <rl/host/seeds.hpp>
@@ -297,7 +297,8 @@ void Run::current_agent_metrics(std::vector<double>& out) {
   // The first call fixes the names (checked, and the declared ones if the
   // agent declares them); every later one must carry the same.
   if (!metric_columns_fixed_) {
-    out_.agent_metric_names = metric_names_of(agent_metric_buffer_, agent_name_, "training metrics");
+    out_.agent_metric_names =
+        metric_names_of(agent_metric_buffer_, agent_name_, "training metrics");
     if (agent_metric_names_)
       require_declared_names(out_.agent_metric_names, *agent_metric_names_, agent_name_,
                              "training metrics");

@@ -33,19 +33,6 @@ std::string counted(const std::string& in, size_t& at, const std::string& file, 
   return out;
 }
 
-// A plugin given as a path, relative to the scenario's folder: absolute.
-void absolute_plugin(toml::table& root, const char* section, const std::string& base) {
-  toml::table* t = root[section].as_table();
-  if (t == nullptr) return;
-  auto plugin = (*t)["plugin"].value<std::string>();
-  if (!plugin) return;
-  const bool path = plugin->find('/') != std::string::npos ||
-                    (plugin->size() > 3 && plugin->compare(plugin->size() - 3, 3, ".so") == 0);
-  if (path && fs::path(*plugin).is_relative())
-    t->insert_or_assign("plugin",
-                        fs::absolute(fs::path(base) / *plugin).lexically_normal().string());
-}
-
 }  // namespace
 
 void write_saved_agent(const std::string& path, const SavedAgent& a) {
@@ -94,32 +81,6 @@ SavedAgent read_saved_agent(const std::string& path) {
     throw UsageError(path + ": not an rlhost agent state file (" + e.what() + ")");
   }
   return a;
-}
-
-std::string resolved_scenario_text(const Scenario& s,
-                                   const std::optional<std::string>& agent_override) {
-  toml::table root = s.root;
-  if (!root.contains("name")) root.insert("name", s.name);
-  absolute_plugin(root, "env", s.dir);
-  absolute_plugin(root, "agent", s.dir);
-  if (agent_override) {
-    if (toml::table* agent = root["agent"].as_table()) {
-      agent->insert_or_assign("plugin", fs::absolute(*agent_override).lexically_normal().string());
-      agent->erase("id");
-    }
-  }
-  toml::table* train = root["train"].as_table();
-  if (train == nullptr) {
-    root.insert("train", toml::table{});
-    train = root["train"].as_table();
-  }
-  train->erase("seeds");
-  train->insert_or_assign("seed", static_cast<int64_t>(s.seed));
-  std::ostringstream out;
-  out << "# The scenario as rlhost run resolved it (from " << s.file
-      << ", with --set applied and this run's seed); rlhost eval reads it.\n";
-  out << toml::toml_formatter(root) << "\n";
-  return out.str();
 }
 
 }  // namespace rl::host

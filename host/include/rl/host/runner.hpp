@@ -80,7 +80,7 @@ struct RunResult {
   // (RunStopped), with the reason.
   std::string status = "completed";
   std::string reason;
-  std::optional<PeriodicEvalInfo> periodic_eval;             // [eval] every_steps / every_episodes
+  std::optional<PeriodicEvalInfo> periodic_eval;  // [eval] every_steps / every_episodes
   std::optional<EvaluatedAgent> evaluated_agent;  // with periodic evaluation, and for rlhost eval
 };
 

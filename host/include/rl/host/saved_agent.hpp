@@ -32,11 +32,4 @@ void write_saved_agent(const std::string& path, const SavedAgent& saved);
 // cut short.
 SavedAgent read_saved_agent(const std::string& path);
 
-// The scenario as a run resolved it, as TOML: --set overrides applied, the
-// run's seed as train.seed (no train.seeds), relative plugin paths made
-// absolute, and `agent_override` (--agent FILE.so), when given, as the
-// agent. load_scenario() reads it back as the same scenario from any folder.
-std::string resolved_scenario_text(const Scenario& s,
-                                   const std::optional<std::string>& agent_override);
-
 }  // namespace rl::host
