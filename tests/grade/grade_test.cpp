@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <catch2/catch.hpp>
+#include <chrono>
 #include <csignal>
 #include <cstdlib>
 #include <filesystem>
@@ -219,7 +220,10 @@ TEST_CASE("grade: a grade killed half-way and resumed gives the same report") {
   argv.push_back(nullptr);
   pid_t pid = -1;
   REQUIRE(::posix_spawn(&pid, kHost.c_str(), nullptr, nullptr, argv.data(), environ) == 0);
-  for (int i = 0; i < 3000 && records_in(killed) < 3; ++i) ::usleep(5000);
+  // Until 3 runs are recorded: a run takes about a second alone, many on a
+  // loaded machine, so the wait is long and ends as soon as they are there.
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(180);
+  while (records_in(killed) < 3 && std::chrono::steady_clock::now() < deadline) ::usleep(5000);
   ::kill(pid, SIGKILL);
   int st = 0;
   ::waitpid(pid, &st, 0);
