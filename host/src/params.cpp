@@ -116,7 +116,8 @@ std::string location(const toml::source_region& src, const std::string& file) {
 }
 
 std::string check_value(const rl_param_spec_t& spec, const toml::node& value) {
-  const std::string want = std::string("must be a ") + param_type_name(spec.type);
+  const std::string want = std::string(spec.type == RL_PARAM_INT ? "must be an " : "must be a ") +
+                           param_type_name(spec.type);
   switch (spec.type) {
     case RL_PARAM_BOOL:
       return value.is_boolean() ? "" : want;

@@ -71,8 +71,7 @@ TEST_CASE("parameters: errors name location, key, value and what is allowed") {
                                                        Catch::Contains("agent.params.alpha = 2") &&
                                                        Catch::Contains("[0, 1]"));
   REQUIRE_THAT(message("policy = [0]\nalpah = 0.2"), Catch::Contains("did you mean 'alpha'?"));
-  REQUIRE_THAT(message("policy = [0]\nepisodes = 2.5"),
-               Catch::Contains("must be a integer") || Catch::Contains("must be an integer"));
+  REQUIRE_THAT(message("policy = [0]\nepisodes = 2.5"), Catch::Contains("must be an integer"));
   REQUIRE_THAT(message("policy = [0]\nschedule = \"cubic\""),
                Catch::Contains("one of \"constant\", \"linear\""));
   REQUIRE_THAT(message("policy = [0]\nhidden = [64, 0]"), Catch::Contains("element 0"));
