@@ -140,7 +140,8 @@ PluginRef Registry::resolve(const std::string& plugin, const std::string& id, ui
     if (ref.descriptor->kind == kind) ids_of_kind.push_back(ref.descriptor->id);
   }
   std::string msg = "no " + want + " plugin with id '" + plugin + "' on the plugin path (" +
-                    join(path_, ":") + ")" + did_you_mean(plugin, ids_of_kind);
+                    join(path_, ":") + ")" + did_you_mean(plugin, ids_of_kind) +
+                    gymnasium_hint(plugin);
   if (!ids_of_kind.empty()) msg += "; " + want + "s available: " + join(ids_of_kind, ", ");
   for (const auto& p : problems) msg += "\n  (skipped: " + p + ")";
   throw UsageError(msg);

@@ -43,4 +43,26 @@ std::string join(const std::vector<std::string>& parts, const std::string& sep) 
   return out;
 }
 
+std::string gymnasium_hint(const std::string& name) {
+  struct Id {
+    const char* gymnasium;
+    const char* plugin;
+    const char* params;  // in [env.params], or "" when the defaults are Gymnasium's
+  };
+  static constexpr Id kIds[] = {
+      {"FrozenLake-v1", "gridworld", "preset = \"frozenlake4x4\""},
+      {"FrozenLake8x8-v1", "gridworld", "preset = \"frozenlake8x8\""},
+      {"CliffWalking-v0", "gridworld", "preset = \"cliffwalking\""},
+      {"Taxi-v3", "taxi", ""},
+      {"CartPole-v1", "cartpole", ""},
+      {"Pendulum-v1", "pendulum", ""},
+      {"MountainCar-v0", "mountain_car", ""},
+  };
+  for (const Id& id : kIds)
+    if (name == id.gymnasium)
+      return std::string("; Gymnasium's ") + id.gymnasium + " is plugin = \"" + id.plugin + "\"" +
+             (*id.params ? std::string(" with ") + id.params + " in [env.params]" : std::string());
+  return "";
+}
+
 }  // namespace rl::host

@@ -15,4 +15,9 @@ std::string did_you_mean(const std::string& word, const std::vector<std::string>
 
 std::string join(const std::vector<std::string>& parts, const std::string& sep);
 
+// For a Gymnasium id this project has ("FrozenLake-v1"): "; Gymnasium's
+// FrozenLake-v1 is plugin = \"gridworld\" with ..." naming the plugin and
+// its parameters; "" for any other name.
+std::string gymnasium_hint(const std::string& name);
+
 }  // namespace rl::host

@@ -111,6 +111,16 @@ TEST_CASE("a missing plugin names the id and suggests the closest") {
   REQUIRE_THAT(r.output, Catch::Contains("did you mean 'gridworld'?"));
 }
 
+TEST_CASE("a Gymnasium id as the plugin names the plugin and preset to use") {
+  const auto dir = temp_dir("errors_gymnasium_id");
+  const auto r =
+      rlhost("run " + scenario(dir, "s", replace(kGood, "\"gridworld\"", "\"FrozenLake-v1\"")));
+  INFO(r.output);
+  REQUIRE(r.exit_status == 2);
+  REQUIRE_THAT(r.output, Catch::Contains("Gymnasium's FrozenLake-v1 is plugin = \"gridworld\" "
+                                         "with preset = \"frozenlake4x4\" in [env.params]"));
+}
+
 TEST_CASE("a plugin of the wrong kind is refused") {
   const auto dir = temp_dir("errors_kind");
   const auto r = rlhost(
