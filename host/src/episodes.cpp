@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <cmath>
 #include <rl/host/calls.hpp>
 #include <rl/host/episodes.hpp>
 #include <rl/host/errors.hpp>
@@ -79,6 +80,8 @@ rl_step_result_t EpisodeRunner::steps(Calls calls, bool training, int64_t index,
       invalid_action(calls.action_text(), training, index, rec.steps);
     r = {};
     calls.step(r, err);
+    if (!std::isfinite(r.reward)) [[unlikely]]
+      invalid_reward(r.reward, training, index, rec.steps);
     ++rec.steps;
     rec.episode_return += r.reward;
     if (training) calls.observe(r, !r.terminated && (r.truncated || rec.steps >= limit), err);
@@ -108,6 +111,8 @@ class EpisodeRunner::DoubleCalls {
     require_ok(
         e_.env_->step(e_.env_, action_, t_.action_length, next_, t_.observation_length, &r, &err),
         err, e_.env_name_, "step");
+    if (!rl_space_contains(&e_.obs_space_, next_)) [[unlikely]]
+      e_.invalid_state(value_text(e_.obs_space_, next_), "step");
   }
   void observe(const rl_step_result_t& r, bool truncated, rl_error_t& err) {
     t_.reward = r.reward;
@@ -161,6 +166,8 @@ EpisodeRecord EpisodeRunner::run(bool training, int64_t index, int64_t max_steps
              "reset");
   require_ok(agent_->begin_episode(agent_, training, &err), err, agent_name_, "begin_episode");
 
+  if (discrete_env_ == nullptr && !rl_space_contains(&obs_space_, obs_.data())) [[unlikely]]
+    invalid_state(value_text(obs_space_, obs_.data()), "reset");
   EpisodeRecord rec{training, index, 0, 0.0, {}, RL_EPISODE_TIME_LIMIT, 0, 0.0, {}};
   const int64_t limit = step_budget >= 0 ? std::min(max_steps, step_budget) : max_steps;
   const rl_step_result_t r =
@@ -189,6 +196,13 @@ uint64_t EpisodeRunner::first_state() const {
 void EpisodeRunner::invalid_state(const std::string& state, const char* call) const {
   throw PluginError(env_name_ + ": " + call + " returned the observation " + state +
                     ", outside the observation space " + describe_space(obs_space_));
+}
+
+void EpisodeRunner::invalid_reward(double reward, bool training, int64_t index,
+                                   int64_t step) const {
+  throw PluginError(env_name_ + ": step returned the reward " + std::to_string(reward) +
+                    ", not a finite number (" + (training ? "training" : "evaluation") +
+                    " episode " + std::to_string(index) + ", step " + std::to_string(step) + ")");
 }
 
 void EpisodeRunner::invalid_action(const std::string& action, bool training, int64_t index,

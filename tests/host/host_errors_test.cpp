@@ -190,6 +190,13 @@ TEST_CASE("the integer calls check actions and states as the double-valued ones 
   CHECK_THAT(r.output, Catch::Contains("environment 'bad_state': step returned the observation 4, "
                                        "outside the observation space discrete(4)"));
   CHECK_THAT(read_text(dir + "/out2/summary.json"), Catch::Contains("\"status\": \"failed\""));
+  // The same state through the double-valued calls (the random agent has no
+  // integer calls): the host checks observations on both paths.
+  r = rlhost("run " + scenario(dir, "f", bad_env) + " --out " + dir + "/out3");
+  INFO(r.output);
+  CHECK(r.exit_status == 3);
+  CHECK_THAT(r.output, Catch::Contains("environment 'bad_state': step returned the observation 4, "
+                                       "outside the observation space discrete(4)"));
 }
 
 TEST_CASE("a plugin's create refusal of --set parameters is a bad scenario, exit 2") {

@@ -61,6 +61,7 @@ class EpisodeRunner {
                          EpisodeRecord& rec, rl_error_t& err);
   uint64_t first_state() const;
   [[noreturn]] void invalid_state(const std::string& state, const char* call) const;
+  [[noreturn]] void invalid_reward(double reward, bool training, int64_t index, int64_t step) const;
   [[noreturn]] void invalid_action(const std::string& action, bool training, int64_t index,
                                    int64_t step) const;
 
