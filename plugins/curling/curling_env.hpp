@@ -71,18 +71,18 @@ struct CurlingConfig {
       sdk::param("backend", &CurlingConfig::backend, Backend::box2d)
           .choices(kBackends)
           .doc("Physics engine for the stone-stone contacts: Box2D 2.4 or ODE 0.16."),
-      sdk::param("friction", &CurlingConfig::friction, Friction::fcv1)
+      sdk::param("friction", &CurlingConfig::friction, IceParams{}.friction)
           .choices(kFrictions)
           .doc("Ice law: the speed-dependent fcv1 deceleration, or constant Coulomb friction mu "
                "g."),
-      sdk::param("mu", &CurlingConfig::mu, 0.0082)
+      sdk::param("mu", &CurlingConfig::mu, IceParams{}.mu)
           .range(1e-4, 1.0)
           .doc("Friction coefficient of the ice when friction = \"constant\"."),
       sdk::param("curl", &CurlingConfig::curl, true).doc("Whether spinning stones curl."),
-      sdk::param("curl_rate", &CurlingConfig::curl_rate, 0.0082)
+      sdk::param("curl_rate", &CurlingConfig::curl_rate, IceParams{}.curl_rate)
           .range(0.0, 1.0)
           .doc("k in the curl law: the direction turns at sign(spin) k v^-0.8 rad/s."),
-      sdk::param("restitution", &CurlingConfig::restitution, 1.0)
+      sdk::param("restitution", &CurlingConfig::restitution, PhysicsConfig{}.restitution)
           .range(0.0, 1.0)
           .doc("Coefficient of restitution of stone-stone collisions."),
       sdk::param("noise_speed", &CurlingConfig::noise_speed, 0.0076)

@@ -22,6 +22,7 @@
 
 namespace rl::curling {
 
+// The defaults here are the environment's (curling_env.hpp's schema reads them).
 struct PhysicsConfig {
   IceParams ice;
   double restitution = 1.0;     // stone–stone
