@@ -115,7 +115,7 @@ int stopped(const host::RunStopped& e, const host::Scenario& scenario, const std
   std::fprintf(
       stderr,
       "rlhost: %s: %s; wrote the %zu finished episodes and summary.json (status %s) to %s\n",
-      e.partial().status == "interrupted" ? "run interrupted" : "run failed", e.what(),
+      e.partial().status == "interrupted" ? "run stopped" : "run failed", e.what(),
       e.partial().episodes.size(), e.partial().status.c_str(), dir.c_str());
   return e.exit_status();
 }

@@ -65,7 +65,7 @@ TEST_CASE("run: SIGINT stops at an episode boundary, keeps every finished episod
   const int status = interrupted_run(out, SIGINT, 2000);
   INFO(read_text(out + ".txt"));
   REQUIRE(status == 130);
-  CHECK_THAT(read_text(out + ".txt"), Catch::Contains("run interrupted"));
+  CHECK_THAT(read_text(out + ".txt"), Catch::Contains("run stopped: interrupted by SIGINT"));
 
   const auto summary = nlohmann::json::parse(read_text(out + "/summary.json"));
   CHECK(summary["status"] == "interrupted");
