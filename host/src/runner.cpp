@@ -298,7 +298,7 @@ void Run::current_agent_metrics(std::vector<double>& out) {
 
 // episodes.csv from the first episode on (a resumed run's earlier ones too).
 void Run::open_log() {
-  if (!options_.stream_episodes || log_) return;
+  if (!options_.stream_episodes || options_.checkpoint_dir.empty() || log_) return;
   log_ = std::make_unique<EpisodeLog>(
       options_.checkpoint_dir, episodes_csv_header(out_.metric_names, out_.agent_metric_names),
       out_.episodes);

@@ -75,7 +75,9 @@ struct RunOptions {
   // both plugins offer it (RL_EXT_ENV_DISCRETE, RL_EXT_AGENT_DISCRETE); off:
   // always the double-valued calls (tests and benchmarks compare the two).
   bool discrete_calls = true;
-  // Write checkpoint_dir/episodes.csv as the run goes (rl/host/episode_log.hpp).
+  // Write checkpoint_dir/episodes.csv as the run goes (rl/host/episode_log.hpp;
+  // nothing when checkpoint_dir is empty). rlhost run sets it, with
+  // checkpoint_dir its output folder.
   bool stream_episodes = false;
 };
 
