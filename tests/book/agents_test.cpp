@@ -1,4 +1,4 @@
-// The maximization-bias MDP's rules, Double Q-learning's update (S&B 6.7)
+// The maximization-bias MDP's rules, Double Q-learning's (S&B 6.7) and Dyna-Q's (8.2) updates
 // against the box, its checkpoint, and rlhost check on the environment.
 #include <catch2/catch.hpp>
 #include <rl/host/check.hpp>
@@ -8,6 +8,7 @@
 #include <support/test_host.hpp>
 
 #include "double_q_learning.hpp"
+#include "dyna_q.hpp"
 #include "maximization_bias.hpp"
 
 using rl::maximization_bias::MaximizationBias;
@@ -94,4 +95,45 @@ TEST_CASE("maximization_bias: rlhost check passes librl_maximization_bias") {
     CHECK(line.verdict != rl::host::check::Verdict::Fail);
   }
   CHECK(report.passed());
+}
+
+TEST_CASE("dyna_q: each real step is a Q-learning update, then n updates from the model") {
+  rl::test::TestHost host;
+  const rl::test::Plugin plugin("librl_dyna.so", "dyna_q");
+  auto make = [&](int64_t n) {
+    rl::test::ParamBuilder p(plugin.descriptor());
+    p.real("alpha", 0.5).real("gamma", 1.0).real("epsilon", 0.0).integer("planning_steps", n);
+    return rl::dyna::DynaQ(p.sdk(), Space::discrete(3), Space::discrete(1), host.sdk(), 2);
+  };
+  // A chain 0 -> 1 -> 2 (terminal), reward 1 on the last step; one action.
+  auto episode = [](rl::dyna::DynaQ& agent) {
+    agent.begin_episode(true);
+    agent.act_discrete(0, true);
+    agent.observe_discrete({0, 0.0, 1, false, false});
+    agent.act_discrete(1, true);
+    agent.observe_discrete({0, 1.0, 2, true, false});
+    agent.end_episode(RL_EPISODE_TERMINATED);
+  };
+  auto q_learning = make(0);
+  episode(q_learning);
+  CHECK(q_learning.q()(0, 0) == 0.0);  // Q(1) was 0 when (0) was updated
+  CHECK(q_learning.q()(1, 0) == 0.5);
+  // With many planning steps the model replays both transitions until Q converges.
+  auto planner = make(200);
+  episode(planner);
+  CHECK(planner.q()(1, 0) == Approx(1.0).margin(1e-9));
+  CHECK(planner.q()(0, 0) == Approx(1.0).margin(1e-6));
+  // Evaluation learns nothing.
+  auto idle = make(10);
+  idle.begin_episode(false);
+  idle.act_discrete(1, false);
+  idle.observe_discrete({0, 1.0, 2, true, false});
+  CHECK(idle.q()(1, 0) == 0.0);
+  // A checkpoint holds the model: both continue identically.
+  auto a = make(5), b = make(5);
+  episode(a);
+  rl::test::load_bytes(b, rl::test::save_bytes(a));
+  episode(a);
+  episode(b);
+  CHECK(a.q().data() == b.q().data());
 }
