@@ -58,7 +58,7 @@ TEST_CASE("epsilon_greedy: sample averages are the mean of each arm's rewards") 
   }
 }
 
-TEST_CASE("epsilon_greedy: a constant step size is eq. 2.5; greedy with epsilon = 0") {
+TEST_CASE("epsilon_greedy: a constant step size is eq. 2.5, greedy with epsilon = 0") {
   auto agent = make<EpsilonGreedy>("epsilon_greedy", {{"epsilon", 0.0}, {"initial_q", 5.0}});
   rl::test::ParamBuilder p(rl::test::Plugin("librl_bandits.so", "epsilon_greedy").descriptor());
   p.real("epsilon", 0.0).real("initial_q", 5.0).string("step_size", "constant").real("alpha", 0.5);

@@ -40,7 +40,7 @@ TEST_CASE("bandit: reset draws q* ~ N(mean, q_std^2) afresh, the same for the sa
   CHECK(std::abs(var - 1.0) < 5 * std::sqrt(2 / n));
 }
 
-TEST_CASE("bandit: gaussian rewards are N(q*(a), 1); the episode is truncated after `steps`") {
+TEST_CASE("bandit: gaussian rewards are N(q*(a), 1) and the episode is truncated after `steps`") {
   Config c = defaults();
   c.steps = 20000;
   c.final_window = 10;
@@ -81,7 +81,7 @@ TEST_CASE("bandit: bernoulli arms pay 1 with the given probabilities") {
   CHECK(env.step(2).reward == 1.0);
 }
 
-TEST_CASE("bandit: without probabilities, bernoulli q* are uniform on [0, 1)") {
+TEST_CASE("bandit: without probabilities, bernoulli q* are uniform on the unit interval") {
   Config c = defaults();
   c.distribution = Distribution::Bernoulli;
   Bandit env(c);

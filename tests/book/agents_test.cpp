@@ -43,7 +43,7 @@ TEST_CASE("maximization_bias: right ends with 0, left leads to B whose actions p
 
 TEST_CASE(
     "double_q_learning: each update moves one table towards the other's value of its own "
-    "greedy action; the behaviour's table is Q1 + Q2") {
+    "greedy action, and the behaviour's table is Q1 + Q2") {
   rl::test::TestHost host;
   rl::test::ParamBuilder p(rl::test::Plugin("librl_td.so", "double_q_learning").descriptor());
   p.real("alpha", 0.5).real("gamma", 1.0).real("epsilon", 0.0);

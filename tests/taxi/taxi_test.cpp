@@ -38,7 +38,7 @@ TEST_CASE("taxi: the state encoding is Gymnasium's") {
   }
 }
 
-TEST_CASE("taxi: Gymnasium's P[328]") {
+TEST_CASE("taxi: Gymnasium's transitions from state 328") {
   // env.P[328] of Gymnasium's Taxi: taxi (3, 1), passenger at Y, destination R.
   check_step(328, South, {428, -1, false});
   check_step(328, North, {228, -1, false});
