@@ -4,7 +4,8 @@
 # (The worker-message fuzz target is in tests/isolation.)
 option(RL_FUZZ "Build the fuzz targets with libFuzzer (needs clang)" OFF)
 find_package(tomlplusplus 3 REQUIRED)
-set(RL_SCENARIO_SOURCES ${CMAKE_SOURCE_DIR}/host/src/scenario.cpp ${CMAKE_SOURCE_DIR}/host/src/params.cpp
+set(RL_SCENARIO_SOURCES ${CMAKE_SOURCE_DIR}/host/src/scenario.cpp
+    ${CMAKE_SOURCE_DIR}/host/src/scenario_checks.cpp ${CMAKE_SOURCE_DIR}/host/src/params.cpp
     ${CMAKE_SOURCE_DIR}/host/src/suggest.cpp)
 add_executable(fuzz_scenario fuzz_scenario.cpp ${RL_SCENARIO_SOURCES})
 target_include_directories(fuzz_scenario PRIVATE ${CMAKE_SOURCE_DIR}/host/include)

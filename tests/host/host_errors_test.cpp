@@ -325,5 +325,5 @@ TEST_CASE("run --check-only checks the expectations' figure names the host knows
   INFO(r.output);
   CHECK(r.exit_status == 2);
   CHECK_THAT(r.output, Catch::Contains("t.toml:16:"));
-  CHECK_THAT(r.output, Catch::Contains("no figure 'eval.metrics.nope'"));
+  CHECK_THAT(r.output, Catch::Contains("environment 'gridworld' reports no episode metric 'nope'"));
 }
