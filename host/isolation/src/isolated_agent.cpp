@@ -505,7 +505,7 @@ std::unique_ptr<IsolatedAgent> IsolatedAgent::spawn(const AgentSpec& spec) {
       // A refusal of the parameters (or spaces): the scenario's fault, as in
       // process; the worker ends cleanly after it.
       s.refusal = m;
-      s.worker.wait_exit("create_agent");
+      s.worker.wait_exit("shutdown");  // a clean exit, as after destroy
     } else {
       s.worker.breach(Verdict::runtime_error, m);
     }
