@@ -12,6 +12,7 @@ set_target_properties(rl_test_no_entry PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMA
 
 rl_add_test(test_host
   SOURCES host_errors_test.cpp host_unit_test.cpp determinism_test.cpp scenario_checks_test.cpp
+          utf8_test.cpp
           run_helpers.cpp
   LIBRARIES rl::host rl::host_internal
   DEPENDS rlhost rl_test_abi_mismatch rl_test_bad_action rl_test_bad_discrete_action
