@@ -4,6 +4,7 @@
 #include <rl/host/errors.hpp>
 #include <rl/host/multi_seed.hpp>
 #include <rl/host/results.hpp>
+#include <rl/host/run_folder.hpp>
 #include <rl/host/runner.hpp>
 #include <rl/host/scenario.hpp>
 
@@ -82,14 +83,20 @@ py::dict run_scenario(const std::string& path,
       if (out.empty()) return;
       host::Scenario one = scenario;
       one.seed = r.seed;
-      host::write_results(several ? out + "/seed-" + std::to_string(r.seed) : out, one, r.result,
-                          r.expectations, r.passed);
+      const std::string dir = several ? out + "/seed-" + std::to_string(r.seed) : out;
+      host::write_scenario_copy(dir, one, std::nullopt);
+      host::write_results(dir, one, r.result, r.expectations, r.passed);
     });
   }
   const auto checks = host::check_across_seeds(scenario, runs);
   bool passed = true;
   for (const auto& c : checks) passed = passed && c.passed;
-  if (several && !out.empty()) host::write_seed_summary(out, scenario, runs, checks, passed);
+  if (several && !out.empty()) {  // across the seeds, as rlhost run writes it
+    std::vector<host::RunFolder> folders;
+    for (uint64_t seed : scenario.seeds)
+      folders.push_back(host::read_run_folder(out + "/seed-" + std::to_string(seed)));
+    host::write_seeds_summary(out, scenario, folders, host::summarise_seeds(scenario, folders));
+  }
   py::dict d;
   d["scenario"] = scenario.name;
   d["file"] = scenario.file;
