@@ -101,12 +101,17 @@ std::vector<AcrossSeeds> check_across_seeds(const Scenario& s, const std::vector
 FolderResult run_into_folder(const Scenario& scenario, Registry& registry, RunOptions options,
                              const std::string& dir) {
   options.checkpoint_dir = dir;
-  write_scenario_copy(dir, scenario, options.agent_override);
+  // Nothing is written for a run refused before its first episode.
+  auto write = [&](const RunResult& result, const std::vector<ExpectationResult>& expectations,
+                   bool passed) {
+    write_scenario_copy(dir, scenario, options.agent_override);
+    write_results(dir, scenario, result, expectations, passed);
+  };
   FolderResult out;
   try {
     out.result = run_scenario(scenario, registry, options);
   } catch (const RunStopped& e) {
-    write_results(dir, scenario, e.partial(), {}, false);
+    write(e.partial(), {}, false);
     throw;
   }
   try {
@@ -114,11 +119,11 @@ FolderResult run_into_folder(const Scenario& scenario, Registry& registry, RunOp
   } catch (const UsageError& e) {  // a figure that cannot be computed
     out.result.status = "failed";
     out.result.reason = e.what();
-    write_results(dir, scenario, out.result, {}, false);
+    write(out.result, {}, false);
     throw;
   }
   for (const auto& e : out.expectations) out.passed = out.passed && e.passed;
-  write_results(dir, scenario, out.result, out.expectations, out.passed);
+  write(out.result, out.expectations, out.passed);
   return out;
 }
 

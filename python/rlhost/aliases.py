@@ -24,6 +24,19 @@ class Alias:
     reward_threshold: float | None = None
 
 
+# The rules of the grid world's frozenlake presets (plugins/gridworld/presets.cpp).
+_FROZENLAKE_RULES = {
+    "actions": 4,
+    "reward_boundary": 0.0,
+    "reward_target": 1.0,
+    "reward_trap": 0.0,
+    "reward_step": 0.0,
+    "slip": 2.0 / 3.0,
+    "target_terminal": True,
+    "trap": "terminal",
+}
+
+
 def _frozenlake(default_map: str):
     def params(kw: dict) -> dict:
         desc = kw.get("desc")
@@ -31,7 +44,8 @@ def _frozenlake(default_map: str):
         if map_name not in ("4x4", "8x8"):
             raise ScenarioError(f"FrozenLake: map_name = {map_name!r}; allowed are '4x4', '8x8'")
         p = {"preset": "frozenlake8x8" if map_name == "8x8" else "frozenlake4x4"}
-        if desc is not None:
+        if desc is not None:  # a map of its own: the preset's rules, spelled out
+            p = dict(_FROZENLAKE_RULES)
             rows = ["".join(r) if not isinstance(r, str) else r for r in desc]
             trans = str.maketrans({"F": ".", "H": "X"})
             bad = {c for r in rows for c in r if c not in "SFHG"}

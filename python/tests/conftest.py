@@ -21,6 +21,9 @@ ENV_CASES = [
     ("curling", {"backend": "box2d", "stones": 3}, None),
     ("curling", {"backend": "ode", "stones": 3}, None),
     ("driving", {}, 50),
+    ("bandit", {"steps": 100}, None),
+    ("maximization_bias", {}, None),
+    ("taxi", {}, 200),
 ]
 
 

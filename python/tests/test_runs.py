@@ -48,8 +48,8 @@ def test_run_matches_the_cli(three_seeds, tmp_path):
         args += ["--set", f"{k}={v}"]
     subprocess.run(args, check=False, capture_output=True, timeout=300)
     for seed in (1, 2, 3):
-        a = pd.read_csv(cli / f"seed-{seed}" / "episodes.csv")
-        b = pd.read_csv(out / f"seed-{seed}" / "episodes.csv")
+        a = pd.read_csv(cli / f"seed-{seed}" / "episodes.csv").drop(columns=["wall_seconds"])
+        b = pd.read_csv(out / f"seed-{seed}" / "episodes.csv").drop(columns=["wall_seconds"])
         pd.testing.assert_frame_equal(a, b)
         mine = result.episodes[result.episodes["seed"] == seed].reset_index(drop=True)
         np.testing.assert_array_equal(mine["return"].to_numpy(), a["return"].to_numpy())

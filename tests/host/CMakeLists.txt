@@ -15,7 +15,7 @@ rl_add_test(test_host
           episode_log_test.cpp interrupt_test.cpp statistics_test.cpp utf8_test.cpp
           run_helpers.cpp
   LIBRARIES rl::host rl::host_internal
-  DEPENDS rlhost rl_test_abi_mismatch rl_test_bad_action rl_test_bad_discrete_action
+  DEPENDS rlhost rlworker rl_test_abi_mismatch rl_test_bad_action rl_test_bad_discrete_action
           rl_test_bad_state rl_test_create_fails rl_test_no_entry rl_td rl_gridworld rl_baselines rl_c_random)
 target_compile_definitions(test_host PRIVATE
                            RL_BROKEN_SCENARIO_DIR="${CMAKE_CURRENT_SOURCE_DIR}/broken_scenarios")
@@ -24,5 +24,5 @@ target_compile_definitions(test_host PRIVATE
 find_package(nlohmann_json 3 REQUIRED)
 rl_add_test(test_sweep
   SOURCES sweep_test.cpp run_helpers.cpp
-  LIBRARIES nlohmann_json::nlohmann_json
+  LIBRARIES nlohmann_json::nlohmann_json rl::test_support
   DEPENDS rlhost rl_td rl_gridworld)

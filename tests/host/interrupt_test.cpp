@@ -89,7 +89,9 @@ TEST_CASE("run: SIGINT stops at an episode boundary, keeps every finished episod
   // The same episodes as a run with that budget, apart from the times.
   const std::string whole = dir + "/whole";
   const auto r = rlhost("run " + kScenario + " --set train.episodes=" + std::to_string(episodes) +
-                        " --set eval.episodes=0 --quiet --out " + whole);
+                        " --set eval.episodes=0 --set 'expect.\"eval.success_rate\"=none'"
+                        " --quiet --out " +
+                        whole);
   INFO(r.output);
   REQUIRE(r.exit_status <= 1);
   CHECK(rl::test::episodes_without_times(csv) ==
@@ -109,11 +111,16 @@ TEST_CASE("run: SIGTERM stops the run as SIGINT does, exit 143") {
   CHECK(static_cast<int64_t>(rows.size()) == summary["train"]["episodes"].get<int64_t>() + 1);
 }
 
-TEST_CASE("run: an expectation that cannot be computed still leaves the episodes and a summary") {
-  // An agent metric the agent does not have: known only once it has trained.
+TEST_CASE(
+    "isolation: run: an expectation that cannot be computed still leaves the episodes and a "
+    "summary") {
+  // An agent metric the agent does not have. In process the agent declares
+  // its metric names and the run is refused before training; an isolated
+  // agent's names do not cross to the host, so it is known only once the
+  // agent has trained.
   const auto dir = temp_dir("failed_expectation");
   const auto r = rlhost("run " + kScenario +
-                        " --set train.episodes=300 --set eval.episodes=20 --set "
+                        " --isolate --set train.episodes=300 --set eval.episodes=20 --set "
                         "'expect.\"train.metrics.no_such_metric\".min=0' --quiet --out " +
                         dir + "/out");
   INFO(r.output);

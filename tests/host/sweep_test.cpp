@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <support/csv.hpp>
 
 #include "run_helpers.hpp"
 
@@ -62,6 +63,9 @@ void check_same_folders(const std::string& a, const std::string& b) {
     REQUIRE(fs::exists(b + "/" + rel));
     if (e.path().filename() == "summary.json")
       CHECK(without_times(e.path().string()) == without_times(b + "/" + rel));
+    else if (e.path().filename() == "episodes.csv")
+      CHECK(rl::test::episodes_without_times(read_text(e.path().string())) ==
+            rl::test::episodes_without_times(read_text(b + "/" + rel)));
     else
       CHECK(read_text(e.path().string()) == read_text(b + "/" + rel));
     ++files;
@@ -124,13 +128,13 @@ TEST_CASE("sweep: run --seeds 3 --jobs 2 writes what --jobs 1 writes", "[sweep]"
 TEST_CASE("sweep: a failing seed in a child process fails the run with its message", "[sweep]") {
   const std::string dir = temp_dir("jobs_fail");
   const std::string file = scenario_in(dir);
-  // A figure no run has: each child fails when it checks its expectations.
+  // A figure no run has: each child refuses it before training.
   const Outcome r = rlhost(
       "run " + file + " --seeds 2 --jobs 2 --set 'expect.\"eval.metrics.nope\"={min=0}' --out " +
       dir + "/out");
   INFO(r.output);
   CHECK(r.exit_status == 2);
-  CHECK(r.output.find("no figure 'eval.metrics.nope'") != std::string::npos);
+  CHECK(r.output.find("reports no episode metric 'nope'") != std::string::npos);
   CHECK_FALSE(fs::exists(dir + "/out/summary.json"));
 }
 
