@@ -46,4 +46,12 @@ unsigned parse_jobs(const std::string& value) {
   return static_cast<unsigned>(n);
 }
 
+host::Override seeds_override(const std::string& value) {
+  const uint64_t n = parse_count("--seeds", value);
+  if (n == 0) throw host::UsageError("--seeds needs at least 1");
+  std::string list = "[";
+  for (uint64_t i = 1; i <= n; ++i) list += (i > 1 ? ", " : "") + std::to_string(i);
+  return {"train.seeds", list + "]"};
+}
+
 }  // namespace rl::cli

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <optional>
+#include <rl/host/scenario.hpp>
 #include <string>
 #include <vector>
 
@@ -28,5 +29,7 @@ uint64_t parse_count(const std::string& option, const std::string& value);
 
 // --jobs N: an integer in [1, 256].
 unsigned parse_jobs(const std::string& value);
+// --seeds N: the override train.seeds = [1, 2, ..., N].
+host::Override seeds_override(const std::string& value);
 
 }  // namespace rl::cli

@@ -261,11 +261,7 @@ int cmd_run(Args& args, const Globals& globals) {
     } else if (auto v = args.option("--seed")) {
       overrides.push_back({"train.seed", std::to_string(parse_count("--seed", *v))});
     } else if (auto v = args.option("--seeds")) {
-      const uint64_t n = parse_count("--seeds", *v);
-      if (n == 0) throw host::UsageError("--seeds needs at least 1");
-      std::string list = "[";
-      for (uint64_t i = 1; i <= n; ++i) list += (i > 1 ? ", " : "") + std::to_string(i);
-      overrides.push_back({"train.seeds", list + "]"});
+      overrides.push_back(seeds_override(*v));
     } else if (auto v = args.option("--jobs")) {
       jobs = parse_jobs(*v);
     } else if (auto v = args.option("--set")) {
