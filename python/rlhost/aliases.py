@@ -81,6 +81,8 @@ ALIASES = {
                               FROZENLAKE_ACTIONS, 0.85),
     # CliffWalking numbers its moves 0 up, 1 right, 2 down, 3 left, as the gridworld does.
     "CliffWalking-v0": Alias("gridworld", None, _cliffwalking, ()),
+    # Taxi numbers its actions (0 south, 1 north, 2 east, 3 west, 4 pickup, 5 drop-off) as the plugin does.
+    "Taxi-v3": Alias("taxi", 200, _rename({}), (), None, 8.0),
     "CartPole-v1": Alias("cartpole", 500, _rename({}), (), None, 475.0),
     "Pendulum-v1": Alias("pendulum", 200, _rename({"g": "g"}), ("g",)),
     "MountainCar-v0": Alias("mountain_car", 200, _rename({"goal_velocity": "goal_velocity"}),

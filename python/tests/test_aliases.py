@@ -121,3 +121,20 @@ def test_gymnasium_parameter_names(rlhost):
     with pytest.raises(rlhost.ScenarioError, match="sutton_barto_reward"):
         rlhost.make("CartPole-v1", sutton_barto_reward=True)
     assert "FrozenLake-v1" in rlhost.gymnasium_ids()
+
+
+def test_taxi(rlhost):
+    # Gymnasium's Taxi-v3: 500 states, 6 actions, a 200-step time limit; every
+    # move pays -1, also one into the wall at the top, so north forever ends by
+    # the time limit alone.
+    env = rlhost.make("Taxi-v3")
+    assert env.observation_space.n == 500 and env.action_space.n == 6
+    assert env.spec.max_episode_steps == 200
+    obs, _ = env.reset(seed=3)
+    assert 0 <= obs < 500
+    steps, truncated = 0, False
+    while not truncated:
+        obs, reward, terminated, truncated, _ = env.step(1)  # north, into the top wall at last
+        assert not terminated and reward == -1.0
+        steps += 1
+    assert steps == 200

@@ -45,7 +45,8 @@ set(rl_broken_variants
   names_other:FLAW_NAMES_OTHER
   names_count:FLAW_NAMES_COUNT
   agent_names_duplicate:FLAW_AGENT_NAMES_DUPLICATE
-  agent_names_other:FLAW_AGENT_NAMES_OTHER)
+  agent_names_other:FLAW_AGENT_NAMES_OTHER
+  agent_names_absent:FLAW_AGENT_NAMES_ABSENT)
 set(rl_broken_targets)
 foreach(v ${rl_broken_variants})
   string(REPLACE ":" ";" parts ${v})

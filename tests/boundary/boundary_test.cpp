@@ -2,6 +2,7 @@
 // (plugins/broken.c, one mistake per library) is refused by rlhost run,
 // check, describe and grade with a message naming the mistake and the
 // documented exit status or verdict, never a signal.
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <string>
@@ -249,4 +250,44 @@ TEST_CASE("grade: an agent that refuses the scenario's spaces gets the scenario_
   INFO(report);
   CHECK_THAT(report, Catch::Contains("\"verdict\": \"scenario_error\""));
   CHECK_THAT(report, Catch::Contains("needs discrete observation and action spaces"));
+}
+
+// An agent that reports training metrics but does not declare their names
+// (a plugin written before ABI 1.2): an expectation on one it does not have
+// can only be found after training, and the run still leaves its episodes
+// and a summary saying it failed.
+TEST_CASE(
+    "boundary: an expectation that cannot be computed still leaves the episodes and a "
+    "summary") {
+  const std::string dir = temp_dir("boundary_failed_expectation");
+  const std::string so = lib("agent_names_absent");
+  const auto r = rlhost("run " + scenario(dir, so, so) +
+                        " --set 'expect.\"train.metrics.no_such_metric\".min=0' --quiet --out " +
+                        dir + "/out");
+  INFO(r.output);
+  REQUIRE(r.exit_status == 2);
+  CHECK_THAT(r.output, Catch::Contains("no figure 'train.metrics.no_such_metric'"));
+  const std::string summary = read_text(dir + "/out/summary.json");
+  CHECK_THAT(summary, Catch::Contains("\"status\": \"failed\""));
+  CHECK_THAT(summary, Catch::Contains("no_such_metric"));
+  CHECK_THAT(summary, Catch::Contains("\"passed\": false"));
+  const std::string csv = read_text(dir + "/out/episodes.csv");
+  CHECK(std::count(csv.begin(), csv.end(), '\n') == 1 + 3 + 2);
+}
+
+// The names an isolated agent declares cross from its worker: an expectation
+// on a metric it does not have is refused before training, as in process.
+TEST_CASE(
+    "isolation: boundary: an isolated agent's declared metric names are checked before "
+    "training") {
+  const std::string dir = temp_dir("boundary_isolated_names");
+  const std::string so = lib("good");
+  const auto r = rlhost("run " + scenario(dir, so, so) +
+                        " --isolate --set 'expect.\"train.metrics.no_such_metric\".min=0' --out " +
+                        dir + "/out");
+  INFO(r.output);
+  REQUIRE(r.exit_status == 2);
+  CHECK_THAT(r.output, Catch::Contains("no_such_metric"));
+  CHECK_THAT(r.output, Catch::Contains("steps"));  // the name it does declare
+  CHECK_FALSE(fs::exists(dir + "/out"));
 }

@@ -111,29 +111,6 @@ TEST_CASE("run: SIGTERM stops the run as SIGINT does, exit 143") {
   CHECK(static_cast<int64_t>(rows.size()) == summary["train"]["episodes"].get<int64_t>() + 1);
 }
 
-TEST_CASE(
-    "isolation: run: an expectation that cannot be computed still leaves the episodes and a "
-    "summary") {
-  // An agent metric the agent does not have. In process the agent declares
-  // its metric names and the run is refused before training; an isolated
-  // agent's names do not cross to the host, so it is known only once the
-  // agent has trained.
-  const auto dir = temp_dir("failed_expectation");
-  const auto r = rlhost("run " + kScenario +
-                        " --isolate --set train.episodes=300 --set eval.episodes=20 --set "
-                        "'expect.\"train.metrics.no_such_metric\".min=0' --quiet --out " +
-                        dir + "/out");
-  INFO(r.output);
-  REQUIRE(r.exit_status == 2);
-  CHECK_THAT(r.output, Catch::Contains("no figure 'train.metrics.no_such_metric'"));
-  const auto summary = nlohmann::json::parse(read_text(dir + "/out/summary.json"));
-  CHECK(summary["status"] == "failed");
-  CHECK_THAT(summary["reason"].get<std::string>(), Catch::Contains("no_such_metric"));
-  CHECK(summary["passed"] == false);
-  CHECK(summary["train"]["episodes"] == 300);
-  CHECK(lines(read_text(dir + "/out/episodes.csv")) == 1 + 300 + 20);
-}
-
 TEST_CASE("run: a completed run's summary says so, its numbers are numbers") {
   const auto dir = temp_dir("completed_status");
   const auto r = rlhost("run " + kScenario +

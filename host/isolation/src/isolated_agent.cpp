@@ -267,6 +267,8 @@ struct IsolatedAgent::Impl {
   }
   // --- extensions, over the control socket
   uint32_t extensions = 0;
+  bool declares_metric_names = false;  // RL_EXT_AGENT_METRIC_NAMES, from the worker
+  std::vector<std::string> declared_names;
   std::deque<std::string> metric_names;  // stable storage for rl_metric_t.name
 
   rl_status_t ext_call(const wire::ExtRequest& req, wire::ExtReply& reply, const char* phase,
@@ -397,14 +399,27 @@ struct IsolatedAgent::Impl {
     return copy_table(a, &Impl::greedy, "the actions buffer", out, length, err);
   }
 
+  // The names the agent declared in its worker (wire::Created), as the
+  // extension's buffer protocol gives them.
+  static rl_status_t metric_names_c(const rl_agent_t* a, const char** out, size_t capacity,
+                                    size_t* count, rl_error_t*) {
+    const auto& s = of(a);
+    *count = s.declared_names.size();
+    if (capacity < s.declared_names.size()) return RL_STATUS_BUFFER_TOO_SMALL;
+    for (size_t i = 0; i < s.declared_names.size(); ++i) out[i] = s.declared_names[i].c_str();
+    return RL_STATUS_OK;
+  }
+
   static const void* extension_c(const rl_agent_t* a, const char* id) {
     static constexpr rl_agent_state_t state{&save_c, &load_c};
     static constexpr rl_agent_metrics_t metrics{&metrics_c};
+    static constexpr rl_agent_metric_names_t names{&metric_names_c};
     static constexpr rl_agent_tabular_values_t tabular{&value_states_c, &values_c, &greedy_c};
     const auto& s = of(a);
     if (std::strcmp(id, RL_EXT_AGENT_STATE) == 0 && (s.extensions & wire::kHasState)) return &state;
     if (std::strcmp(id, RL_EXT_AGENT_METRICS) == 0 && (s.extensions & wire::kHasMetrics))
       return &metrics;
+    if (std::strcmp(id, RL_EXT_AGENT_METRIC_NAMES) == 0 && s.declares_metric_names) return &names;
     // Greedy actions are checked against the action space: a discrete one.
     if (std::strcmp(id, RL_EXT_AGENT_TABULAR_VALUES) == 0 && (s.extensions & wire::kHasValues) &&
         s.act.c.kind == RL_SPACE_DISCRETE)
@@ -513,6 +528,8 @@ std::unique_ptr<IsolatedAgent> IsolatedAgent::spawn(const AgentSpec& spec) {
   }
   s.created = true;
   s.extensions = created.extensions;
+  s.declares_metric_names = created.declares_metric_names;
+  s.declared_names = std::move(created.metric_names);
   s.proxy = {&s.descriptor,    &s,           &Impl::destroy_c,  &Impl::begin_c, &Impl::act_c,
              &Impl::observe_c, &Impl::end_c, &Impl::extension_c};
   return agent;

@@ -357,6 +357,8 @@ void created_fields(Io& io, C& c) {
   io.field(c.message);
   io.field(c.extensions);
   io.flag(c.asked_for_model);
+  io.flag(c.declares_metric_names);
+  io.list(c.metric_names, kMaxMetrics, [&](auto& name) { io.field(name); });
 }
 
 template <class Io, class R>
@@ -415,6 +417,11 @@ Created decode_created(const uint8_t* data, size_t size) {
   note_unknown_status(c.status, c.message);
   if (c.extensions > (kHasState | kHasMetrics | kHasValues))
     throw DecodeError("unknown extension bits");
+  if (!c.declares_metric_names && !c.metric_names.empty())
+    throw DecodeError("metric names without the extension");
+  for (const auto& name : c.metric_names)
+    if (name.size() > kMaxMetricName || name.find('\0') != std::string::npos)
+      throw DecodeError("metric name too long or with a NUL");
   return c;
 }
 

@@ -253,6 +253,10 @@ struct Created {
   // The agent asked for RL_HOST_EXT_ENV_MODEL while being created (so a
   // failed create may be the host's fault if it could not send the model).
   bool asked_for_model = false;
+  // The agent's RL_EXT_AGENT_METRIC_NAMES, when it offers the extension (the
+  // host checks the names as it checks an in-process agent's).
+  bool declares_metric_names = false;
+  std::vector<std::string> metric_names;
 };
 
 // Extension calls (checkpoints, training metrics, tabular values) go over the

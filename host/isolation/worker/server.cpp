@@ -263,6 +263,30 @@ void send_protections(const sandbox::Report& report) {
     finish(kExitSendFailed);
 }
 
+// The agent's declared metric names, as they are (the host checks them); a
+// failed call is the agent's error and refuses the agent.
+void read_metric_names(const rl_agent_t& a, wire::Created& created) {
+  const auto* ext = rl::host::find_extension<rl_agent_metric_names_t>(a);
+  if (ext == nullptr) return;
+  std::vector<const char*> names(16);
+  size_t count = 0;
+  rl_error_t err{};
+  const rl_status_t st = rl::host::read_counted(
+      names, count, err, [&](const char** out, size_t capacity, size_t* n, rl_error_t* e) {
+        return ext->names(&a, out, capacity, n, e);
+      });
+  if (st != RL_STATUS_OK || count > names.size()) {
+    created.status = RL_STATUS_INTERNAL;
+    err.message[sizeof err.message - 1] = '\0';
+    created.message = std::string("metric names: ") +
+                      (st != RL_STATUS_OK ? err.message : "more names than the buffer holds");
+    return;
+  }
+  created.declares_metric_names = true;
+  for (size_t i = 0; i < count; ++i)
+    created.metric_names.emplace_back(names[i] != nullptr ? names[i] : "");
+}
+
 // The agent and what it was created with, which must outlive it.
 struct Instance {
   wire::ParamsStorage params;
@@ -320,6 +344,7 @@ void create_agent(wire::Config& config, const rl_plugin_factory_t* factory, Inst
     if (rl::host::find_extension<rl_agent_metrics_t>(a)) created.extensions |= wire::kHasMetrics;
     if (rl::host::find_extension<rl_agent_tabular_values_t>(a))
       created.extensions |= wire::kHasValues;
+    read_metric_names(a, created);
   }
   if (!wire::send_frame(kControlFd, wire::Msg::created, wire::encode_created(created)))
     finish(kExitSendFailed);

@@ -18,7 +18,8 @@
  *                    NULL a NULL name, UTF8 a name that is not UTF-8, DUPLICATE one name
  *                    twice, OTHER a name episode_metrics does not report, COUNT OK with
  *                    more names than the buffer holds
- *   FLAW_AGENT_NAMES_<x>  the agent's (RL_EXT_AGENT_METRIC_NAMES): DUPLICATE, OTHER
+ *   FLAW_AGENT_NAMES_<x>  the agent's (RL_EXT_AGENT_METRIC_NAMES): DUPLICATE, OTHER, or
+ *                    ABSENT: training metrics but no names declared (as before ABI 1.2)
  * Otherwise it conforms. */
 #include <math.h>
 #include <rl/plugin.h>
@@ -361,8 +362,9 @@ static const char* const kAgentNames[] = {"step"};
 static const char* const kAgentNames[] = {"steps"};
 #endif
 
-static rl_status_t agent_metric_names(const rl_agent_t* agent, const char** out, size_t capacity,
-                                      size_t* count, rl_error_t* err) {
+MAYBE_UNUSED static rl_status_t agent_metric_names(const rl_agent_t* agent, const char** out,
+                                                   size_t capacity, size_t* count,
+                                                   rl_error_t* err) {
   const size_t n = sizeof kAgentNames / sizeof kAgentNames[0];
   size_t i;
   (void)agent;
@@ -374,13 +376,15 @@ static rl_status_t agent_metric_names(const rl_agent_t* agent, const char** out,
 }
 
 static const rl_agent_metrics_t metrics = {agent_metrics};
-static const rl_agent_metric_names_t agent_names = {agent_metric_names};
+MAYBE_UNUSED static const rl_agent_metric_names_t agent_names = {agent_metric_names};
 
 static const void* agent_get_extension(const rl_agent_t* agent, const char* id) {
   (void)agent;
   if (id != NULL && strcmp(id, RL_EXT_AGENT_TABULAR_VALUES) == 0) return &values;
   if (id != NULL && strcmp(id, RL_EXT_AGENT_METRICS) == 0) return &metrics;
+#if !defined(FLAW_AGENT_NAMES_ABSENT)
   if (id != NULL && strcmp(id, RL_EXT_AGENT_METRIC_NAMES) == 0) return &agent_names;
+#endif
   return NULL;
 }
 
