@@ -246,6 +246,21 @@ TEST_CASE("wire: tabular values round-trip and are checked") {
   box.kind = RL_SPACE_BOX;
   CHECK(wire::check_tabular_values({0}, {0}, box).find("discrete") != std::string::npos);
 
+  // Declared metric names cross as they are; names without the extension,
+  // or with a NUL, do not.
+  wire::Created named{RL_STATUS_OK, "", wire::kHasMetrics};
+  named.declares_metric_names = true;
+  named.metric_names = {"epsilon", "td_error"};
+  const auto nb = wire::encode_created(named);
+  CHECK(wire::decode_created(nb.data(), nb.size()).metric_names == named.metric_names);
+  named.declares_metric_names = false;
+  const auto wrong = wire::encode_created(named);
+  CHECK_THROWS_AS(wire::decode_created(wrong.data(), wrong.size()), wire::DecodeError);
+  named.declares_metric_names = true;
+  named.metric_names = {std::string("a\0b", 3)};
+  const auto nul = wire::encode_created(named);
+  CHECK_THROWS_AS(wire::decode_created(nul.data(), nul.size()), wire::DecodeError);
+
   // The extension bit and the call are known; others are not.
   wire::Created c{RL_STATUS_OK, "", wire::kHasState | wire::kHasMetrics | wire::kHasValues};
   const auto cb = wire::encode_created(c);

@@ -256,7 +256,7 @@ struct Created {
   // The agent's RL_EXT_AGENT_METRIC_NAMES, when it offers the extension (the
   // host checks the names as it checks an in-process agent's).
   bool declares_metric_names = false;
-  std::vector<std::string> metric_names;
+  std::vector<std::string> metric_names{};
 };
 
 // Extension calls (checkpoints, training metrics, tabular values) go over the
