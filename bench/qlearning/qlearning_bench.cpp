@@ -78,14 +78,15 @@ double cpu_of(const std::string& command) {
 }
 
 // `rlhost run` as a process. Manual time: its training's CPU time, i.e. the
-// process's CPU time less that of the same command with train.episodes = 0
-// (start-up, loading, writing); counters: the wall time summary.json gives
+// process's CPU time less that of the same command with --check-only
+// (start-up: loading and creating both plugins; a scenario that trains
+// nothing is refused); counters: the wall time summary.json gives
 // (train.wall_seconds) and the start-up CPU time.
 void BM_QLearningCli(benchmark::State& state, int) {
   const std::string command = std::string(RL_HOST_EXE) + " run " + kScenario + " --quiet --out " +
                               kOut + "-cli > /dev/null";
-  const std::string empty = std::string(RL_HOST_EXE) + " run " + kScenario +
-                            " --set train.episodes=0 --quiet --out " + kOut + "-cli0 > /dev/null";
+  const std::string empty =
+      std::string(RL_HOST_EXE) + " run " + kScenario + " --check-only --quiet > /dev/null";
   for (auto _ : state) {
     const double whole = cpu_of(command), start_up = cpu_of(empty);
     if (whole < 0 || start_up < 0) {
