@@ -81,12 +81,7 @@ class PyAgent {
     ref_ = registry().resolve(plugin, "", RL_PLUGIN_AGENT);
     who_ = "agent '" + std::string(ref_.descriptor->id) + "'";
     const std::string call = "rlhost.make_agent('" + plugin + "')";
-    const toml::table table = to_table(params, call);
-    try {
-      params_ = host::build_params(*ref_.descriptor, &table, "params", call);
-    } catch (const host::UsageError& e) {
-      throw host::UsageError(from_python(e.what()));
-    }
+    params_ = plugin_params(*ref_.descriptor, params, call);
     try {
       agent_ = host::create_agent(ref_, params_, obs_.space, act_.space, host_, seed);
     } catch (const host::ParamsRefused& e) {

@@ -8,6 +8,7 @@
 #include <rl/plugin.h>
 #include <toml++/toml.h>
 
+#include <rl/host/params.hpp>
 #include <rl/host/registry.hpp>
 #include <string>
 #include <vector>
@@ -37,12 +38,11 @@ struct ResetNeeded : CallOrderError {
 void bind_errors(py::module_& m);
 
 // A dict of Python values (bool, int, float, str, lists of them, lists of
-// lists of numbers) as a TOML table, for rl::host::build_params. Throws
-// ScenarioError naming `who` and the key for a value of another type.
-toml::table to_table(const py::dict& params, const std::string& who);
-// build_params' message for a value from Python: without the "(set on the
-// command line)" it says of values that did not come from a file.
-std::string from_python(std::string message);
+// lists of numbers) as the plugin's parameters, checked by
+// rl::host::build_params against its schema. Throws ScenarioError naming
+// `who` and the key for a value of another type or one the schema refuses.
+host::ParamSet plugin_params(const rl_plugin_descriptor_t& descriptor, const py::dict& params,
+                             const std::string& who);
 
 // The spaces as dicts for rlhost.spaces: {"kind": "discrete", "n": 4} or
 // {"kind": "box", "shape": (3,), "low": array, "high": array}.

@@ -39,12 +39,7 @@ EnvCore::EnvCore(const std::string& plugin, const py::dict& params, int64_t max_
   ref_ = registry().resolve(plugin, "", RL_PLUGIN_ENVIRONMENT);
   who_ = "env '" + std::string(ref_.descriptor->id) + "'";
   const std::string call = "rlhost.make('" + plugin + "')";
-  const toml::table table = to_table(params, call);
-  try {
-    params_ = host::build_params(*ref_.descriptor, &table, "params", call);
-  } catch (const host::UsageError& e) {
-    throw host::UsageError(from_python(e.what()));
-  }
+  params_ = plugin_params(*ref_.descriptor, params, call);
   try {
     env_ = host::create_env(ref_, params_, host_);
   } catch (const host::ParamsRefused& e) {

@@ -89,20 +89,24 @@ void set_plugin_path(std::vector<std::string> extra) {
   g_registry.reset();
 }
 
-toml::table to_table(const py::dict& params, const std::string& who) {
+host::ParamSet plugin_params(const rl_plugin_descriptor_t& descriptor, const py::dict& params,
+                             const std::string& who) {
   toml::table t;
   for (auto [k, v] : params) {
     if (!py::isinstance<py::str>(k))
       throw host::UsageError(who + ": a parameter name must be a string, not " + type_name(k));
     insert(nullptr, &t, k.cast<std::string>(), v, who);
   }
-  return t;
-}
-
-std::string from_python(std::string message) {
-  const std::string cli = " (set on the command line)";
-  for (size_t at; (at = message.find(cli)) != std::string::npos;) message.erase(at, cli.size());
-  return message;
+  try {
+    return host::build_params(descriptor, &t, "params", who);
+  } catch (const host::UsageError& e) {
+    // build_params says "(set on the command line)" of values that did not
+    // come from a file; these came from Python.
+    std::string message = e.what();
+    const std::string cli = " (set on the command line)";
+    for (size_t at; (at = message.find(cli)) != std::string::npos;) message.erase(at, cli.size());
+    throw host::UsageError(message);
+  }
 }
 
 py::dict space_dict(const rl_space_t& s) {
